@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(olfsearch VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Bayesian olfactory search: plumes, posteriors, policies, one evaluator")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(OLFSEARCH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(OLFSEARCH_BUILD_BENCHMARKS "Build the Google Benchmark kernels" ON)
+option(OLFSEARCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(OLFSEARCH_NATIVE "Tune for the building machine (-march=native)" OFF)
+
+include(cmake/olfsearch_dependencies.cmake)
+include(cmake/olfsearch_module.cmake)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(OLFSEARCH_NATIVE)
+  add_compile_options(-march=native)
+endif()
+if(OLFSEARCH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Modules, in the one direction their dependencies flow: plume <- inference <- policies <- eval <- cli.
+add_subdirectory(plume)
+add_subdirectory(inference)
+add_subdirectory(policies)
+add_subdirectory(eval)
+add_subdirectory(cli)
+
+if(OLFSEARCH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(OLFSEARCH_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+include(cmake/olfsearch_install.cmake)

@@ -1,0 +1,36 @@
+# The two commands: `make run` (install, build in Release, run the paper comparison)
+# and `make test` (install, build, run the whole suite). See README.md.
+
+BUILD      ?= build
+SAN_BUILD  ?= build-sanitize
+JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
+OUT        ?= out
+CMAKE_ARGS ?=
+
+.PHONY: run test bench sanitize deps build clean
+
+run: build
+	$(BUILD)/cli/olfsearch reproduce --quick --out $(OUT)
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+bench: build
+	$(BUILD)/bench/olfsearch_bench --benchmark_counters_tabular=true
+
+sanitize: deps
+	cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOLFSEARCH_SANITIZE=ON \
+	      -DOLFSEARCH_BUILD_BENCHMARKS=OFF $(CMAKE_ARGS)
+	cmake --build $(SAN_BUILD) -j $(JOBS)
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --test-dir $(SAN_BUILD) --output-on-failure -j $(JOBS) -LE slow
+
+deps:
+	@scripts/install-deps
+
+build: deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_ARGS)
+	cmake --build $(BUILD) -j $(JOBS)
+
+clean:
+	rm -rf $(BUILD) $(SAN_BUILD)

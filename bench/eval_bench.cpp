@@ -1,0 +1,1 @@
+// Benchmarks of eval (filled in by its module).

@@ -1,0 +1,1 @@
+// Benchmarks of policies (filled in by its module).

@@ -1,0 +1,24 @@
+#pragma once
+// Each subcommand of `olfsearch` lives in its own file and registers itself on the
+// application with one add_*_command function; main.cpp lists them. A command's
+// callback throws on bad input; main() turns any exception into one line on stderr and
+// exit status 2.
+
+#include <CLI/CLI.hpp>
+
+namespace olfsearch::cli {
+
+// Thrown for input that parses but makes no sense (a start upwind of the source, ...).
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+void add_plume_command(CLI::App& app);
+void add_policies_command(CLI::App& app);
+void add_evaluate_command(CLI::App& app);
+void add_compare_command(CLI::App& app);
+void add_trajectory_command(CLI::App& app);
+void add_tune_command(CLI::App& app);
+void add_report_command(CLI::App& app);
+
+}  // namespace olfsearch::cli

@@ -1,0 +1,77 @@
+// `olfsearch compare`: several policies on the same scenario and seed (so episode i of
+// every policy starts from the same first contact); one table, one JSON list.
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/batch_recorder.hpp"
+#include "cli/command.hpp"
+#include "cli/options.hpp"
+#include "eval/records_csv.hpp"
+#include "eval/report.hpp"
+#include "policies/registry.hpp"
+
+namespace olfsearch::cli {
+
+namespace {
+
+struct CompareOptions {
+  std::string policies;
+  ScenarioOptions scenario;
+  BatchOptions batch;
+};
+
+void run_compare(const CompareOptions& o) {
+  const policies::Registry registry = policies::builtin_registry();
+  // Every spec is checked before the first episode runs.
+  std::vector<std::unique_ptr<policies::Policy>> contenders;
+  for (const std::string& spec : policies::split_policy_list(o.policies)) contenders.push_back(registry.create(spec));
+  const eval::Scenario scenario = o.scenario.scenario();
+  const std::uint64_t episodes = o.batch.episode_count();
+  o.batch.evaluator_options("");  // validates seed and threads
+  const auto json = open_output(o.batch.json, "--json");
+  const auto csv = open_output(o.batch.csv, "--csv");
+  std::vector<eval::RunConfig> runs;
+  for (const auto& policy : contenders) {
+    runs.push_back(planned_run(scenario, *policy, episodes, o.batch.evaluator_options("").seed));
+  }
+  BatchRecorder recorder(o.batch, "compare", std::move(runs));
+
+  std::cout << "comparing on " << scenario.describe() << "\n";
+  std::vector<eval::Report> reports;
+  for (std::size_t k = 0; k < contenders.size(); ++k) {
+    const eval::EvaluatorOptions options = o.batch.evaluator_options(contenders[k]->name());
+    reports.push_back(eval::make_report(recorder.evaluate(k, scenario, *contenders[k], options)));
+    add_rollouts(reports.back(), scenario, *contenders[k], o.batch);
+  }
+  eval::print_table(std::cout, reports);
+  if (json) {
+    *json << eval::to_json(std::span<const eval::Report>(reports)).dump(2) << "\n";
+    close_output(*json, o.batch.json);
+  }
+  if (csv) {
+    eval::write_records_csv_header(*csv);
+    for (const eval::Report& r : reports) {
+      eval::write_records_csv(*csv, r.evaluation.config.policy, r.evaluation.records);
+    }
+    close_output(*csv, o.batch.csv);
+  }
+  recorder.record(reports);
+}
+
+}  // namespace
+
+void add_compare_command(CLI::App& app) {
+  auto options = std::make_shared<CompareOptions>();
+  CLI::App* command = app.add_subcommand("compare", "Compare several policies on the same episodes");
+  command->add_option("--policies", options->policies, "Comma-separated policy specs, e.g. passive,cone,pruned:p_c=0.02")
+      ->required();
+  add_scenario_options(*command, options->scenario);
+  add_batch_options(*command, options->batch);
+  add_rollout_options(*command, options->batch);
+  add_recording_options(*command, options->batch);
+  command->callback([options] { run_compare(*options); });
+}
+
+}  // namespace olfsearch::cli

@@ -1,0 +1,62 @@
+// `olfsearch evaluate`: many episodes of one policy; a table on stdout, JSON and CSV on request.
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "cli/batch_recorder.hpp"
+#include "cli/command.hpp"
+#include "cli/options.hpp"
+#include "eval/records_csv.hpp"
+#include "eval/report.hpp"
+#include "policies/registry.hpp"
+
+namespace olfsearch::cli {
+
+namespace {
+
+struct EvaluateOptions {
+  std::string policy;
+  ScenarioOptions scenario;
+  BatchOptions batch;
+};
+
+void run_evaluate(const EvaluateOptions& o) {
+  const auto policy = policies::builtin_registry().create(o.policy);
+  const eval::Scenario scenario = o.scenario.scenario();
+  const std::uint64_t episodes = o.batch.episode_count();
+  const eval::EvaluatorOptions options = o.batch.evaluator_options(policy->name());
+  const auto json = open_output(o.batch.json, "--json");
+  const auto csv = open_output(o.batch.csv, "--csv");
+  BatchRecorder recorder(o.batch, "evaluate", {planned_run(scenario, *policy, episodes, options.seed)});
+
+  std::cout << policies::to_spec(*policy) << " on " << scenario.describe() << "\n";
+  eval::Report report = eval::make_report(recorder.evaluate(0, scenario, *policy, options));
+  add_rollouts(report, scenario, *policy, o.batch);
+  eval::print_table(std::cout, std::span(&report, 1));
+  if (json) {
+    *json << eval::to_json(report).dump(2) << "\n";
+    close_output(*json, o.batch.json);
+  }
+  if (csv) {
+    eval::write_records_csv_header(*csv);
+    eval::write_records_csv(*csv, report.evaluation.config.policy, report.evaluation.records);
+    close_output(*csv, o.batch.csv);
+  }
+  recorder.record(std::span(&report, 1));
+}
+
+}  // namespace
+
+void add_evaluate_command(CLI::App& app) {
+  auto options = std::make_shared<EvaluateOptions>();
+  CLI::App* command = app.add_subcommand("evaluate", "Evaluate one policy over many episodes");
+  command->add_option("--policy", options->policy, "Policy spec NAME or NAME:k=v,k=v (see `olfsearch policies`)")
+      ->required();
+  add_scenario_options(*command, options->scenario);
+  add_batch_options(*command, options->batch);
+  add_rollout_options(*command, options->batch);
+  add_recording_options(*command, options->batch);
+  command->callback([options] { run_evaluate(*options); });
+}
+
+}  // namespace olfsearch::cli

@@ -1,0 +1,46 @@
+// olfsearch: the command line (DESIGN §5). Errors are caught here, once.
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "cli/command.hpp"
+#include "eval/distributed.hpp"
+
+int main(int argc, char** argv) {
+  // Joins the MPI job only when launched by mpirun. Its other ranks compute the same
+  // results as rank 0 and keep quiet: only rank 0 prints and writes files.
+  const olfsearch::eval::MpiSession mpi(argc, argv);
+  if (mpi.rank() != 0) std::cout.setstate(std::ios::badbit);
+  CLI::App app{"olfsearch: Bayesian olfactory search at high Reynolds number"};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Show help for every subcommand");
+
+  olfsearch::cli::add_plume_command(app);
+  olfsearch::cli::add_policies_command(app);
+  olfsearch::cli::add_evaluate_command(app);
+  olfsearch::cli::add_compare_command(app);
+  olfsearch::cli::add_trajectory_command(app);
+  olfsearch::cli::add_tune_command(app);
+  olfsearch::cli::add_report_command(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // Every rank parses the same arguments and fails alike: one of them says so.
+    if (mpi.rank() == 0) std::cerr << "olfsearch: " << e.what() << " (see olfsearch --help)\n";
+    return 2;
+  } catch (const std::exception& e) {
+    const std::string who = mpi.size() > 1 ? "olfsearch (rank " + std::to_string(mpi.rank()) + ")" : "olfsearch";
+    std::cerr << who << ": error: " << e.what() << "\n";
+    // The other ranks may be waiting for this one: end the whole job.
+    mpi.abort(2);
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,227 @@
+#include "cli/options.hpp"
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include <unistd.h>
+
+#include "cli/command.hpp"
+#include "eval/distributed.hpp"
+#include "eval/survival_estimator.hpp"
+
+namespace olfsearch::cli {
+
+namespace {
+
+bool whole_number(const std::string& text, long long& value) {
+  const char* begin = text.data();
+  const char* end = begin + text.size();
+  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  return !text.empty() && ec == std::errc() && ptr == end;
+}
+
+}  // namespace
+
+plume::Site parse_site(const std::string& text, const std::string& option) {
+  const auto comma = text.find(',');
+  long long x = 0;
+  long long y = 0;
+  const bool ok = comma != std::string::npos && whole_number(text.substr(0, comma), x) &&
+                  whole_number(text.substr(comma + 1), y) && x >= std::numeric_limits<int>::min() &&
+                  x <= std::numeric_limits<int>::max() && y >= std::numeric_limits<int>::min() &&
+                  y <= std::numeric_limits<int>::max();
+  if (!ok) throw UsageError(option + " expects two whole numbers X,Y, got '" + text + "'");
+  return {static_cast<int>(x), static_cast<int>(y)};
+}
+
+long long parse_integer(const std::string& text, const std::string& option, long long lowest, long long highest) {
+  long long value = 0;
+  if (!whole_number(text, value)) throw UsageError(option + " expects a whole number, got '" + text + "'");
+  if (value < lowest || value > highest) {
+    throw UsageError(option + " must lie in [" + std::to_string(lowest) + ", " + std::to_string(highest) +
+                     "], got " + text);
+  }
+  return value;
+}
+
+std::uint64_t parse_unsigned(const std::string& text, const std::string& option, std::uint64_t lowest) {
+  std::uint64_t value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (text.empty() || ec != std::errc() || ptr != end) {
+    throw UsageError(option + " expects a whole number >= " + std::to_string(lowest) + ", got '" + text + "'");
+  }
+  if (value < lowest) throw UsageError(option + " must be at least " + std::to_string(lowest) + ", got " + text);
+  return value;
+}
+
+double parse_real(const std::string& text, const std::string& option) {
+  double value = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value)) {
+    throw UsageError(option + " expects a finite number, got '" + text + "'");
+  }
+  return value;
+}
+
+bool ScenarioOptions::isotropic() const { return model == "isotropic"; }
+
+eval::LatticeScenarioConfig ScenarioOptions::config() const {
+  if (isotropic()) throw UsageError("this command runs the lattice model only; drop --model isotropic");
+  if (start.empty()) throw UsageError("--model lattice needs --start X,Y");
+  eval::LatticeScenarioConfig c;
+  c.start = parse_site(start, "--start");
+  if (c.start.y < 1) {
+    throw UsageError("--start must lie downwind of the source at (0,0), i.e. Y >= 1, got " + start);
+  }
+  c.max_steps = static_cast<long>(parse_integer(max_steps, "--max-steps", 1, std::numeric_limits<long>::max()));
+  c.likelihood = likelihood;
+  c.prior_depth = static_cast<int>(parse_integer(prior_depth, "--prior-depth", 0, 1'000'000));
+  if (!wind.empty()) c.wind = plume::parse_wind(wind);
+  c.validate();
+  return c;
+}
+
+eval::IsotropicScenarioConfig ScenarioOptions::isotropic_config() const {
+  eval::IsotropicScenarioConfig c;
+  if (!dims.empty()) c.model.dims = static_cast<int>(parse_integer(dims, "--dims", 1, 3));
+  if (!lambda.empty()) c.model.lambda = parse_real(lambda, "--lambda");
+  if (!intensity.empty()) c.model.intensity = parse_real(intensity, "--intensity");
+  if (!grid.empty()) c.model.grid_size = static_cast<int>(parse_integer(grid, "--grid", 3, 1'000'001));
+  if (!hit_levels.empty()) {
+    c.model.hit_levels = static_cast<int>(parse_integer(hit_levels, "--hit-levels", 2, plume::kMaxIsotropicHitLevels));
+  }
+  c.max_steps = static_cast<long>(parse_integer(max_steps, "--max-steps", 1, std::numeric_limits<long>::max()));
+  c.validate();
+  return c;
+}
+
+eval::Scenario ScenarioOptions::scenario() const {
+  const auto refuse = [&](const std::vector<const CLI::Option*>& flags, const std::string& why) {
+    for (const CLI::Option* f : flags) {
+      if (f != nullptr && f->count() > 0) throw UsageError(f->get_name() + " does not apply to --model " + model + why);
+    }
+  };
+  if (model == "lattice") {
+    refuse(isotropic_flags, " (it belongs to --model isotropic)");
+    return eval::make_lattice_scenario(config());
+  }
+  if (model == "isotropic") {
+    refuse(lattice_flags, ": the searcher starts at the centre of the grid after its first hit, and the "
+                          "likelihood is the model's own");
+    return eval::make_isotropic_scenario(isotropic_config());
+  }
+  throw UsageError("--model expects lattice or isotropic, got '" + model + "'");
+}
+
+std::uint64_t BatchOptions::episode_count() const { return parse_unsigned(episodes, "--episodes", 1); }
+
+std::uint64_t BatchOptions::rollout_count(const eval::Scenario& scenario) const {
+  if (rollouts == "auto") {
+    const bool exact = scenario.belief && scenario.belief->exact();
+    return exact && eval::process_count() == 1 ? episode_count() : 0;
+  }
+  const std::uint64_t n = parse_unsigned(rollouts, "--rollouts", 0);
+  if (n > 0 && !scenario.belief) throw UsageError("--rollouts needs a world that offers a posterior");
+  return n;
+}
+
+eval::EvaluatorOptions BatchOptions::evaluator_options(const std::string& label) const {
+  eval::EvaluatorOptions o;
+  o.seed = parse_unsigned(seed, "--seed", 0);
+  o.threads = static_cast<unsigned>(parse_integer(threads, "--threads", 0, 1024));
+  if (isatty(STDERR_FILENO) != 0) o.progress = &std::cerr;
+  o.progress_label = label;
+  return o;
+}
+
+void add_scenario_options(CLI::App& command, ScenarioOptions& options) {
+  command
+      .add_option("--model", options.model,
+                  "World: lattice (the paper's plume) or isotropic (the Poisson-hit benchmark of Loisy & Eloy "
+                  "2022; alone it means --dims 2 --lambda 1 --intensity 2)")
+      ->capture_default_str();
+  command.add_option("--max-steps", options.max_steps, "Step limit per episode (censored beyond)")
+      ->capture_default_str();
+  options.lattice_flags = {
+      command.add_option("--start", options.start,
+                         "Lattice: start X,Y (downwind of the source at 0,0: Y >= 1); required for --model lattice"),
+      command.add_option("--likelihood", options.likelihood, "Lattice: posterior likelihood, gauss (Eq. 1) or exact")
+          ->capture_default_str(),
+      command.add_option("--wind", options.wind, "Lattice: wind increments pL,p0,pR (default 1/3 each)"),
+      command
+          .add_option("--prior-depth", options.prior_depth,
+                      "Lattice: rows of the prior upwind of the first contact (0: twice Y)")
+          ->capture_default_str(),
+  };
+  options.isotropic_flags = {
+      command.add_option("--dims", options.dims, "Isotropic: dimensions, 1, 2 or 3 (default 2)"),
+      command.add_option("--lambda", options.lambda,
+                         "Isotropic: dispersion length L in cells, > 0.5 in 1-2 D, > 0 in 3-D (default 1)"),
+      command.add_option("--intensity", options.intensity,
+                         "Isotropic: source intensity I, hits per step scale (default 2)"),
+      command.add_option("--grid", options.grid,
+                         "Isotropic: cells per side, odd >= 3 (default: the smallest that holds the source "
+                         "with probability 0.999 after any first hit)"),
+      command.add_option("--hit-levels", options.hit_levels,
+                         "Isotropic: hit levels H >= 2, the top one meaning H - 1 or more "
+                         "(default ceil(mu(1) + sqrt(mu(1))) + 1)"),
+  };
+}
+
+void add_batch_options(CLI::App& command, BatchOptions& options) {
+  command.add_option("--episodes", options.episodes, "Number of episodes")->capture_default_str();
+  command.add_option("--seed", options.seed, "Run seed (episode i draws from stream (seed, i))")
+      ->capture_default_str();
+  command.add_option("--threads", options.threads, "Worker threads (0: one per hardware thread)")
+      ->capture_default_str();
+  command.add_option("--json", options.json, "Write the JSON report to FILE");
+  command.add_option("--csv", options.csv, "Write one CSV row per episode to FILE");
+}
+
+void add_rollouts(eval::Report& report, const eval::Scenario& scenario, const policies::Policy& policy,
+                  const BatchOptions& options) {
+  const std::uint64_t count = options.rollout_count(scenario);
+  if (count == 0) return;
+  const eval::EvaluatorOptions batch = options.evaluator_options("");
+  eval::RolloutOptions o;
+  o.seed = batch.seed;
+  o.threads = batch.threads;
+  report.rollouts = eval::summarise_rollouts(eval::run_rollouts(scenario, policy, count, o), o.tolerance);
+}
+
+void add_rollout_options(CLI::App& command, BatchOptions& options) {
+  command
+      .add_option("--rollouts", options.rollouts,
+                  "Rollouts for the variance-reduced mean and miss probability (Loisy & Eloy 2022): a number, "
+                  "or auto (as many as episodes for --model isotropic, none for the lattice)")
+      ->capture_default_str();
+}
+
+void add_recording_options(CLI::App& command, BatchOptions& options) {
+  command.add_option("--checkpoint", options.checkpoint,
+                     "Append finished episodes to FILE and, when it exists, resume the run it holds");
+  command.add_option("--db", options.db, "Record the experiment in the SQLite results store FILE");
+}
+
+std::unique_ptr<std::ofstream> open_output(const std::string& path, const std::string& option) {
+  if (path.empty() || !eval::is_output_process()) return nullptr;
+  errno = 0;
+  auto out = std::make_unique<std::ofstream>(path);
+  if (!*out) {
+    const std::string reason = errno != 0 ? std::strerror(errno) : "cannot open it";
+    throw UsageError(option + ": cannot write '" + path + "': " + reason);
+  }
+  return out;
+}
+
+void close_output(std::ofstream& out, const std::string& path) {
+  out.close();
+  if (!out) throw UsageError("writing '" + path + "' failed");
+}
+
+}  // namespace olfsearch::cli

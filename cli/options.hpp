@@ -1,0 +1,111 @@
+#pragma once
+// Option parsing shared by the commands that run episodes (evaluate, compare, trajectory,
+// and later scaling and tune). Numbers are taken as text and parsed here, strictly, so that
+// "--start 1,x", "--episodes -3" or "--seed 010" get one clear message rather than a
+// silent wrap-around or an octal reading.
+
+#include <cstdint>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "eval/evaluator.hpp"
+#include "eval/isotropic_scenario.hpp"
+#include "eval/report.hpp"
+#include "eval/scenario.hpp"
+#include "plume/site.hpp"
+
+namespace olfsearch::cli {
+
+// Defaults of the command line (DESIGN §5).
+inline constexpr std::uint64_t kDefaultEpisodes = 1000;
+inline constexpr std::uint64_t kDefaultSeed = 1;
+
+// "X,Y" -> a site; throws UsageError naming `option` for anything else.
+plume::Site parse_site(const std::string& text, const std::string& option);
+// A whole number in [lowest, highest], decimal only; throws UsageError naming `option`.
+long long parse_integer(const std::string& text, const std::string& option, long long lowest, long long highest);
+std::uint64_t parse_unsigned(const std::string& text, const std::string& option, std::uint64_t lowest);
+
+// A real number, finite, decimal; throws UsageError naming `option`.
+double parse_real(const std::string& text, const std::string& option);
+
+// The scenario options as given on the command line. `--model` picks the world: the
+// paper's lattice plume (the default), or the isotropic Poisson-hit benchmark of Loisy &
+// Eloy (eval/isotropic_scenario.hpp). Each model's own options are refused for the other.
+struct ScenarioOptions {
+  std::string model = "lattice";  // lattice | isotropic
+  std::string max_steps = std::to_string(eval::kDefaultMaxSteps);
+  // The lattice's.
+  std::string start;  // "X,Y", required
+  std::string likelihood = "gauss";
+  std::string wind;  // "pL,p0,pR"; empty: 1/3 each
+  std::string prior_depth = "0";
+  // The isotropic model's; empty: eval/isotropic_scenario.hpp's defaults (2-D, lambda 1,
+  // intensity 2) and plume/isotropic_model.hpp's default grid size and hit levels.
+  std::string dims;
+  std::string lambda;
+  std::string intensity;
+  std::string grid;
+  std::string hit_levels;
+  // The options of each model as registered, to tell whether one was given.
+  std::vector<const CLI::Option*> lattice_flags;
+  std::vector<const CLI::Option*> isotropic_flags;
+
+  bool isotropic() const;
+  // Validated values of the lattice; throws UsageError or std::invalid_argument with the
+  // reason (also for --model isotropic: use scenario()).
+  eval::LatticeScenarioConfig config() const;
+  // Validated values of the isotropic model; throws UsageError or std::invalid_argument.
+  eval::IsotropicScenarioConfig isotropic_config() const;
+  // The scenario of the chosen model; throws as config() and isotropic_config() do, and
+  // UsageError for an unknown model or an option of the other model.
+  eval::Scenario scenario() const;
+};
+
+// The options of a batch of episodes.
+struct BatchOptions {
+  std::string episodes = std::to_string(kDefaultEpisodes);
+  std::string seed = std::to_string(kDefaultSeed);
+  std::string threads = "0";
+  std::string json;  // file for the JSON report; empty: none
+  std::string csv;   // file for the per-episode records; empty: none
+  std::string checkpoint;  // file of finished episodes to resume from (add_recording_options)
+  std::string db;          // results store to record the experiment in (add_recording_options)
+
+  // Rollouts for the variance-reduced mean (eval/survival_estimator.hpp): "auto" runs as
+  // many as episodes when the scenario's posterior is exact (the isotropic model) in a job
+  // of one process, and none otherwise; a number runs that many (add_rollout_options).
+  std::string rollouts = "auto";
+
+  std::uint64_t episode_count() const;
+  std::uint64_t rollout_count(const eval::Scenario& scenario) const;
+  // Seed and threads, and a progress line on stderr when stderr is a terminal.
+  eval::EvaluatorOptions evaluator_options(const std::string& label) const;
+};
+
+void add_scenario_options(CLI::App& command, ScenarioOptions& options);
+void add_batch_options(CLI::App& command, BatchOptions& options);
+// --rollouts, for the commands that report the variance-reduced mean (evaluate, compare).
+void add_rollout_options(CLI::App& command, BatchOptions& options);
+// --checkpoint and --db, for the commands that resume and record their runs through
+// cli/batch_recorder.hpp.
+void add_recording_options(CLI::App& command, BatchOptions& options);
+
+// Runs options.rollout_count(scenario) rollouts of `policy` with the batch's seed and
+// threads and attaches their summary to `report` (the variance-reduced mean); nothing for
+// a count of 0.
+void add_rollouts(eval::Report& report, const eval::Scenario& scenario, const policies::Policy& policy,
+                  const BatchOptions& options);
+
+// An output file, opened before any work so that an unwritable path fails at once.
+// Returns null for an empty path, and on the ranks of an MPI job other than 0 (only
+// rank 0 writes output); throws UsageError naming the option and the reason.
+std::unique_ptr<std::ofstream> open_output(const std::string& path, const std::string& option);
+// Flushes and closes `out`; throws UsageError when the writes failed (e.g. a full disk).
+void close_output(std::ofstream& out, const std::string& path);
+
+}  // namespace olfsearch::cli

@@ -1,0 +1,43 @@
+// `olfsearch policies`: every registered policy, what it needs, and its parameters.
+#include <cstdio>
+#include <iostream>
+
+#include "cli/command.hpp"
+#include "policies/registry.hpp"
+
+namespace olfsearch::cli {
+
+namespace {
+
+std::string number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", v);
+  return buffer;
+}
+
+void list_policies(std::ostream& out) {
+  const policies::Registry registry = policies::builtin_registry();
+  for (const policies::PolicyEntry& entry : registry.entries()) {
+    const std::unique_ptr<policies::Policy> policy = entry.factory();
+    out << entry.name << "\n  " << entry.summary << "\n  belief: "
+        << (policy->needs() == policies::BeliefNeed::posterior ? "the Bayesian posterior" : "the last contact only")
+        << "\n";
+    const auto& specs = policy->parameters().specs();
+    if (specs.empty()) out << "  parameters: none\n";
+    for (const policies::ParameterSpec& s : specs) {
+      out << "  " << s.name << " = " << number(s.default_value) << " in [" << number(s.lower) << ", "
+          << number(s.upper) << "]" << (s.integer ? " (whole numbers)" : "") << ": " << s.meaning << "\n";
+    }
+    out << "\n";
+  }
+  out << "Set parameters with --policy NAME:k=v,k=v (e.g. pruned:p_c=0.02).\n";
+}
+
+}  // namespace
+
+void add_policies_command(CLI::App& app) {
+  CLI::App* command = app.add_subcommand("policies", "List every policy with its parameters");
+  command->callback([] { list_policies(std::cout); });
+}
+
+}  // namespace olfsearch::cli

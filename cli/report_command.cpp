@@ -1,0 +1,133 @@
+// `olfsearch report --db FILE`: the experiments of a results store, and the comparison
+// table of chosen ones, its statistics recomputed from the stored per-episode records.
+#include <cstdio>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/command.hpp"
+#include "cli/options.hpp"
+#include "eval/records_csv.hpp"
+#include "eval/report.hpp"
+#include "eval/results_store.hpp"
+
+namespace olfsearch::cli {
+
+namespace {
+
+struct ReportOptions {
+  std::string db;
+  std::string experiments;  // "ID,ID,..."; empty: list them all
+  std::string json;
+  std::string csv;
+};
+
+std::vector<std::int64_t> parse_ids(const std::string& text) {
+  std::vector<std::int64_t> ids;
+  std::size_t at = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', at);
+    ids.push_back(parse_integer(text.substr(at, comma - at), "--experiments", 1,
+                                std::numeric_limits<std::int64_t>::max()));
+    if (comma == std::string::npos) break;
+    at = comma + 1;
+  }
+  return ids;
+}
+
+void list_experiments(const eval::ResultsStore& store, std::ostream& out) {
+  const std::vector<eval::ExperimentSummary> all = store.experiments();
+  if (all.empty()) {
+    out << "the results store " << store.path().string() << " holds no experiment yet\n";
+    return;
+  }
+  char line[256];
+  std::snprintf(line, sizeof line, "%5s  %-20s  %-9s %12s %5s %10s  %-8s %-14s %s\n", "id", "date (UTC)", "command",
+                "episodes", "ranks", "wall s", "version", "host", "policies");
+  out << line;
+  for (const eval::ExperimentSummary& e : all) {
+    std::string policies;
+    for (const std::string& p : e.policies) policies += (policies.empty() ? "" : " ") + p;
+    std::snprintf(line, sizeof line, "%5lld  %-20s  %-9s %12llu %5u %10.2f  %-8s %-14s ",
+                  static_cast<long long>(e.id), e.info.date.c_str(), e.info.command.c_str(),
+                  static_cast<unsigned long long>(e.episodes), e.ranks, e.wall_seconds, e.info.version.c_str(),
+                  e.info.host.c_str());
+    out << line << policies << "\n";
+  }
+}
+
+void compare_experiments(const eval::ResultsStore& store, const std::vector<std::int64_t>& ids,
+                         const ReportOptions& o, std::ostream& out) {
+  const auto json = open_output(o.json, "--json");
+  const auto csv = open_output(o.csv, "--csv");
+  std::vector<eval::Report> reports;
+  std::vector<std::int64_t> experiment_of;
+  std::map<std::int64_t, eval::ExperimentSummary> summaries;
+  for (const eval::ExperimentSummary& e : store.experiments()) summaries[e.id] = e;
+  for (const std::int64_t id : ids) {
+    for (eval::Evaluation& e : store.load(id)) {
+      reports.push_back(eval::make_report(std::move(e)));
+      experiment_of.push_back(id);
+    }
+    const eval::ExperimentSummary& s = summaries.at(id);
+    out << "experiment " << id << ": " << s.info.command << " on " << s.info.date << " at " << s.info.host
+        << " (olfsearch " << s.info.version << "): " << s.info.command_line << "\n";
+  }
+  eval::print_table(out, reports);
+
+  if (json) {
+    nlohmann::json list = eval::to_json(std::span<const eval::Report>(reports));
+    for (std::size_t k = 0; k < reports.size(); ++k) list[k]["experiment"] = experiment_of[k];
+    *json << list.dump(2) << "\n";
+    close_output(*json, o.json);
+  }
+  if (csv) {
+    // The policy column names the experiment too when one spec occurs in several.
+    std::map<std::string, int> uses;
+    for (const eval::Report& r : reports) ++uses[r.evaluation.config.policy];
+    eval::write_records_csv_header(*csv);
+    for (std::size_t k = 0; k < reports.size(); ++k) {
+      const std::string& spec = reports[k].evaluation.config.policy;
+      const std::string label = uses[spec] > 1 ? spec + "@" + std::to_string(experiment_of[k]) : spec;
+      eval::write_records_csv(*csv, label, reports[k].evaluation.records);
+    }
+    close_output(*csv, o.csv);
+  }
+}
+
+void run_report(const ReportOptions& o) {
+  if (o.experiments.empty() && (!o.json.empty() || !o.csv.empty())) {
+    throw UsageError("--json and --csv export chosen experiments: add --experiments ID,ID,...");
+  }
+  const std::vector<std::int64_t> ids = o.experiments.empty() ? std::vector<std::int64_t>{} : parse_ids(o.experiments);
+  std::unique_ptr<eval::ResultsStore> store;
+  try {
+    store = std::make_unique<eval::ResultsStore>(o.db, eval::ResultsStore::Access::read_only);
+    if (ids.empty()) {
+      list_experiments(*store, std::cout);
+    } else {
+      compare_experiments(*store, ids, o, std::cout);
+    }
+  } catch (const eval::ResultsStoreError& e) {
+    throw UsageError(std::string("--db: ") + e.what());
+  }
+}
+
+}  // namespace
+
+void add_report_command(CLI::App& app) {
+  auto options = std::make_shared<ReportOptions>();
+  CLI::App* command = app.add_subcommand(
+      "report", "List the experiments of a results store, or compare chosen ones (statistics from their records)");
+  command->add_option("--db", options->db, "The SQLite results store (written by evaluate/compare --db)")
+      ->required();
+  command->add_option("--experiments", options->experiments, "Experiment ids to compare, e.g. 3,5 (default: list all)");
+  command->add_option("--json", options->json, "Write the chosen experiments' JSON reports to FILE");
+  command->add_option("--csv", options->csv, "Write the chosen experiments' per-episode records to FILE");
+  command->callback([options] { run_report(*options); });
+}
+
+}  // namespace olfsearch::cli

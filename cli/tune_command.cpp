@@ -1,0 +1,124 @@
+// `olfsearch tune`: NLopt searches a policy's declared parameters for the least search
+// time under a miss-rate cap (eval/tuner.hpp); a row per evaluation on stdout as it goes,
+// a summary with the fresh re-evaluation, the whole trace as JSON and CSV on request.
+// An infeasible cap is a result (exit status 0, "feasible": false); a search stopped by a
+// failing evaluation writes what it has, then fails with that message (status 2).
+#include <charconv>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "cli/command.hpp"
+#include "cli/options.hpp"
+#include "eval/tune_report.hpp"
+#include "eval/tuner.hpp"
+#include "policies/registry.hpp"
+
+namespace olfsearch::cli {
+
+namespace {
+
+struct TuneOptions {
+  std::string policy;
+  std::vector<std::string> params;
+  std::string algorithm = "sbplx";
+  std::string max_evals = "50";
+  std::string objective = "mean";
+  std::string max_miss;  // empty: no cap
+  std::string fresh_episodes = "0";
+  ScenarioOptions scenario;
+  BatchOptions batch;
+};
+
+double parse_real(const std::string& text, const std::string& option, double lowest, double highest) {
+  double value = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value)) {
+    throw UsageError(option + " expects a number, got '" + text + "'");
+  }
+  if (value < lowest || value > highest) {
+    throw UsageError(option + " must lie in [" + std::to_string(lowest) + ", " + std::to_string(highest) +
+                     "], got " + text);
+  }
+  return value;
+}
+
+eval::TunerOptions tuner_options(const TuneOptions& o) {
+  eval::TunerOptions t;
+  for (const std::string& p : o.params) t.ranges.push_back(eval::parse_parameter_range(p));
+  t.algorithm = eval::parse_tune_algorithm(o.algorithm);
+  t.statistic = eval::parse_tune_statistic(o.objective);
+  t.max_evaluations = static_cast<int>(parse_integer(o.max_evals, "--max-evals", 1, 1'000'000));
+  t.max_miss = o.max_miss.empty() ? 1.0 : parse_real(o.max_miss, "--max-miss", 0.0, 1.0);
+  t.episodes = o.batch.episode_count();
+  t.fresh_episodes = parse_unsigned(o.fresh_episodes, "--fresh-episodes", 0);
+  const eval::EvaluatorOptions evaluator = o.batch.evaluator_options("evaluation");
+  t.seed = evaluator.seed;
+  t.threads = evaluator.threads;
+  t.progress = evaluator.progress;
+  return t;
+}
+
+void run_tune(const TuneOptions& o) {
+  const auto policy = policies::builtin_registry().create(o.policy);
+  const eval::Scenario scenario = o.scenario.scenario();
+  eval::TunerOptions options = tuner_options(o);
+  options.validate(*policy);
+  const auto json = open_output(o.batch.json, "--json");
+  const auto csv = open_output(o.batch.csv, "--csv");
+
+  std::cout << "tuning " << policies::to_spec(*policy) << " over";
+  for (const eval::ParameterRange& r : options.ranges) std::cout << ' ' << eval::to_string(r);
+  std::cout << " on " << scenario.describe() << "\n"
+            << "each evaluation: episodes 0.." << options.episodes - 1 << " of seed " << options.seed
+            << "; fresh re-evaluation: " << options.resolved_fresh_episodes() << " episodes of seed "
+            << eval::fresh_seed(options.seed) << "\n";
+  eval::print_trace_header(std::cout, options);
+  options.on_evaluation = [&options](const eval::TunePoint& p) { eval::print_trace_row(std::cout, options, p); };
+
+  const eval::TuneResult result = eval::tune(scenario, *policy, options);
+  eval::print_tune_summary(std::cout, result);
+  if (json) {
+    *json << eval::to_json(result).dump(2) << "\n";
+    close_output(*json, o.batch.json);
+  }
+  if (csv) {
+    eval::write_trace_csv(*csv, result);
+    close_output(*csv, o.batch.csv);
+  }
+  if (result.failed()) throw std::runtime_error("the search stopped: " + result.error);
+}
+
+}  // namespace
+
+void add_tune_command(CLI::App& app) {
+  auto options = std::make_shared<TuneOptions>();
+  CLI::App* command = app.add_subcommand(
+      "tune", "Tune a policy's parameters with NLopt for the least search time under a miss-rate cap");
+  command->add_option("--policy", options->policy,
+                      "Policy spec NAME or NAME:k=v,k=v; the settings fix untuned parameters and start tuned ones")
+      ->required();
+  command->add_option("--param", options->params,
+                      "A parameter to tune and its range, NAME=LO:HI or NAME=LO:HI:log (repeat for more)")
+      ->required();
+  command->add_option("--algorithm", options->algorithm, "NLopt algorithm: sbplx, neldermead, bobyqa or cobyla")
+      ->capture_default_str();
+  command->add_option("--max-evals", options->max_evals, "Most evaluations of the objective")->capture_default_str();
+  command->add_option("--objective", options->objective,
+                      "Search-time statistic over found episodes to minimise: mean, median or p90")
+      ->capture_default_str();
+  command->add_option("--max-miss", options->max_miss, "Cap on the miss rate, in [0, 1] (default: no cap)");
+  command->add_option("--fresh-episodes", options->fresh_episodes,
+                      "Episodes of the fresh re-evaluation of the best point (0: as --episodes)")
+      ->capture_default_str();
+  add_scenario_options(*command, options->scenario);
+  add_batch_options(*command, options->batch);
+  command->callback([options] { run_tune(*options); });
+}
+
+}  // namespace olfsearch::cli

@@ -1,0 +1,94 @@
+#include "eval/objective.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+namespace olfsearch::eval {
+
+namespace {
+
+constexpr std::array<std::pair<TuneStatistic, std::string_view>, 3> kStatistics{{
+    {TuneStatistic::mean, "mean"},
+    {TuneStatistic::median, "median"},
+    {TuneStatistic::p90, "p90"},
+}};
+
+std::string joined_names() {
+  std::string names;
+  for (const auto& [statistic, name] : kStatistics) names += (names.empty() ? "" : ", ") + std::string(name);
+  return names;
+}
+
+}  // namespace
+
+std::string_view to_string(TuneStatistic s) {
+  for (const auto& [statistic, name] : kStatistics) {
+    if (statistic == s) return name;
+  }
+  throw std::logic_error("a TuneStatistic without a name");
+}
+
+TuneStatistic parse_tune_statistic(std::string_view name) {
+  for (const auto& [statistic, known] : kStatistics) {
+    if (known == name) return statistic;
+  }
+  throw std::invalid_argument("unknown objective '" + std::string(name) + "' (known: " + joined_names() + ")");
+}
+
+std::vector<std::string> tune_statistic_names() {
+  std::vector<std::string> names;
+  for (const auto& [statistic, name] : kStatistics) names.emplace_back(name);
+  return names;
+}
+
+ObjectiveEstimate estimate_objective(std::span<const EpisodeRecord> records, TuneStatistic statistic,
+                                     double confidence) {
+  SummaryOptions options;
+  options.confidence = confidence;
+  const Summary summary = summarise(records, options);
+  ObjectiveEstimate e;
+  e.episodes = summary.episodes;
+  e.found = summary.found;
+  e.miss_rate = summary.miss_rate;
+  e.miss_rate_ci = summary.miss_rate_ci;
+  const SearchTimeStatistics& t = summary.search_time;
+  switch (statistic) {
+    case TuneStatistic::mean:
+      e.statistic = t.mean;
+      e.statistic_ci = t.mean_ci;
+      break;
+    case TuneStatistic::median:
+      e.statistic = t.median;
+      e.statistic_ci = t.median_ci;
+      break;
+    case TuneStatistic::p90: {
+      std::vector<double> times;
+      for (const EpisodeRecord& r : records) {
+        if (r.found()) times.push_back(static_cast<double>(r.steps));
+      }
+      std::sort(times.begin(), times.end());
+      e.statistic = t.p90;
+      e.statistic_ci = quantile_interval(times, 0.9, confidence);
+      break;
+    }
+  }
+  return e;
+}
+
+double ranked_statistic(const ObjectiveEstimate& estimate, long max_steps) {
+  return std::isfinite(estimate.statistic) ? estimate.statistic : static_cast<double>(max_steps);
+}
+
+double penalised_objective(const ObjectiveEstimate& estimate, long max_steps, double max_miss) {
+  if (!(max_miss >= 0.0 && max_miss <= 1.0)) {
+    throw std::invalid_argument("the miss-rate cap lies in [0, 1], got " + std::to_string(max_miss));
+  }
+  if (estimate.miss_rate <= max_miss) return ranked_statistic(estimate, max_steps);
+  return static_cast<double>(max_steps) * (1.0 + (estimate.miss_rate - max_miss));
+}
+
+}  // namespace olfsearch::eval

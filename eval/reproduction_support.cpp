@@ -1,0 +1,130 @@
+#include "eval/reproduction_support.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <system_error>
+
+#include "eval/distributed.hpp"
+#include "eval/statistics.hpp"
+#include "policies/registry.hpp"
+
+namespace olfsearch::eval {
+
+nlohmann::json to_json(const Finding& f) {
+  return {{"claim", f.claim}, {"paper", f.paper}, {"measured", f.measured}, {"verdict", f.verdict}};
+}
+
+nlohmann::json to_json(const ExperimentResult& r) {
+  nlohmann::json findings = nlohmann::json::array();
+  for (const Finding& f : r.findings) findings.push_back(to_json(f));
+  return {{"name", r.name},   {"title", r.title},       {"figure", r.figure},
+          {"files", r.files}, {"findings", findings}, {"notes", r.notes},
+          {"wall_seconds", r.wall_seconds}};
+}
+
+EvaluatorOptions ExperimentContext::evaluator_options(const std::string& label) const {
+  EvaluatorOptions o;
+  o.seed = seed;
+  o.threads = threads;
+  o.progress = is_output_process() ? progress : nullptr;
+  o.progress_label = label;
+  return o;
+}
+
+Evaluation ExperimentContext::evaluate(const Scenario& scenario, const policies::Policy& policy,
+                                       std::uint64_t episodes) const {
+  const std::string spec = policies::to_spec(policy);
+  Evaluation evaluation = evaluate_across_ranks(scenario, policy, episodes, evaluator_options(spec));
+  const Summary s = summarise(evaluation.records);
+  const std::string start = scenario.config.contains("start") ? scenario.config["start"].dump() : "";
+  say("  " + spec + " from " + start + ": " + std::to_string(s.found) + "/" + std::to_string(s.episodes) +
+      " found, median " + format_number(s.search_time.median, 4) + ", mean " +
+      format_number(s.search_time.mean, 4) + " steps (" + format_number(evaluation.wall_seconds, 2) + " s)");
+  return evaluation;
+}
+
+void ExperimentContext::say(const std::string& line) const {
+  if (log != nullptr && is_output_process()) *log << line << std::endl;
+}
+
+OutputFile::OutputFile(const std::filesystem::path& directory, std::string name)
+    : directory_(directory), name_(std::move(name)) {}
+
+std::string OutputFile::commit() {
+  if (!is_output_process()) return name_;
+  std::error_code ignored;
+  std::filesystem::create_directories(directory_, ignored);
+  const std::filesystem::path target = directory_ / name_;
+  const std::filesystem::path temporary = directory_ / (name_ + ".tmp");
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    out << text_.str();
+    out.close();
+    if (!out) throw std::runtime_error("cannot write '" + temporary.string() + "'");
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, target, error);
+  if (error) throw std::runtime_error("cannot rename '" + temporary.string() + "': " + error.message());
+  return name_;
+}
+
+std::string write_json_file(const std::filesystem::path& directory, const std::string& name,
+                            const nlohmann::json& json) {
+  OutputFile file(directory, name);
+  // NaN has no JSON spelling; nlohmann writes null for it.
+  file.stream() << json.dump(2) << "\n";
+  return file.commit();
+}
+
+std::string csv_number(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return ec == std::errc() ? std::string(buffer, end) : std::string("nan");
+}
+
+std::string format_number(double value, int digits) {
+  if (!std::isfinite(value)) return "-";
+  char buffer[48];
+  // Whole numbers of steps read better without an exponent.
+  if (std::abs(value) >= 1e3 && std::abs(value) < 1e9) {
+    std::snprintf(buffer, sizeof buffer, "%.0f", value);
+  } else {
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
+  }
+  return buffer;
+}
+
+std::string format_with_error(double value, double error) {
+  if (!std::isfinite(value)) return "-";
+  if (!std::isfinite(error) || error <= 0.0) return format_number(value, 4);
+  // Two significant digits of the error decide the decimal places of both.
+  const int places = std::clamp(1 - static_cast<int>(std::floor(std::log10(error))), 0, 8);
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f ± %.*f", places, value, places, error);
+  return buffer;
+}
+
+std::string compare_verdict(double measured, double se, double expected) {
+  if (!std::isfinite(measured) || !std::isfinite(se) || se <= 0.0) return "not measured";
+  const double z = (measured - expected) / se;
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%s (z = %+.1f)", std::abs(z) <= 2.0 ? "consistent" : "differs", z);
+  return buffer;
+}
+
+std::vector<double> found_times(const Evaluation& evaluation) {
+  std::vector<double> times;
+  for (const EpisodeRecord& r : evaluation.records) {
+    if (r.found()) times.push_back(static_cast<double>(r.steps));
+  }
+  std::sort(times.begin(), times.end());
+  return times;
+}
+
+}  // namespace olfsearch::eval

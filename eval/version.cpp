@@ -1,0 +1,11 @@
+#include "eval/version.hpp"
+
+#ifndef OLFSEARCH_VERSION
+#error "OLFSEARCH_VERSION must be defined by the build (eval/CMakeLists.txt)"
+#endif
+
+namespace olfsearch::eval {
+
+std::string_view olfsearch_version() { return OLFSEARCH_VERSION; }
+
+}  // namespace olfsearch::eval

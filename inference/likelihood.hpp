@@ -1,0 +1,87 @@
+#pragma once
+// The observation model seen by the posterior: for every outcome of a world's finite
+// outcome alphabet, its probability as a function of where the source sits relative to
+// the searcher. Stored as dense tables over a box of relative positions, so that the
+// posterior's hot loops read a contiguous run per row of candidate sources and never
+// call a transcendental function per cell.
+//
+// Convention: tables are indexed by e = source - searcher (the negative of DESIGN's
+// d = r - s), so that a row of candidate sources with increasing x reads increasing
+// table addresses. probability_at_offset() takes DESIGN's d for users.
+//
+// Outside the box every outcome has a constant probability, outside(k) (on the lattice:
+// 1 for nothing, 0 for every hit), so tables stay finite while the grid is not.
+//
+// Log tables follow the convention 0 log 0 = 0: where a probability is 0 its log entry
+// holds 0, so that sums of p log p over tables never produce NaN.
+
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "plume/observation.hpp"
+#include "plume/site.hpp"
+
+namespace olfsearch::inference {
+
+// A box of relative positions e, bounds inclusive.
+struct OffsetBox {
+  plume::Offset lo;
+  plume::Offset hi;
+
+  bool contains(plume::Offset e) const {
+    return e.x >= lo.x && e.x <= hi.x && e.y >= lo.y && e.y <= hi.y && e.z >= lo.z && e.z <= hi.z;
+  }
+  int width() const { return hi.x - lo.x + 1; }
+  int rows() const { return hi.y - lo.y + 1; }
+  int layers() const { return hi.z - lo.z + 1; }
+  std::size_t volume() const {
+    return static_cast<std::size_t>(width()) * static_cast<std::size_t>(rows()) *
+           static_cast<std::size_t>(layers());
+  }
+};
+
+class Likelihood {
+ public:
+  // `outcomes[k]` is the observation of outcome k; `tables[k]` its probabilities over
+  // `box` (x fastest, then y, then z); `outside[k]` its probability outside the box.
+  // Validates: one table per outcome, each of box.volume() entries in [0, 1], and the
+  // outcomes' probabilities summing to 1 within 1e-12 at every e (and outside).
+  Likelihood(std::string name, std::vector<plume::Observation> outcomes, OffsetBox box,
+             std::vector<Eigen::ArrayXd> tables, std::vector<double> outside);
+
+  const std::string& name() const { return name_; }
+  int outcome_count() const { return static_cast<int>(outcomes_.size()); }
+  const plume::Observation& outcome(int k) const { return outcomes_[static_cast<std::size_t>(k)]; }
+  // Throws std::invalid_argument for an observation this model cannot produce.
+  int outcome_index(plume::Observation o) const;
+
+  // P(outcome k | source = searcher + e). e = 0 is the source itself, which ends the
+  // search before any observation; its entries are defined but never used by the posterior.
+  double probability(int k, plume::Offset e) const;
+  // The same in DESIGN's convention, d = searcher - source.
+  double probability_at_offset(int k, plume::Offset d) const { return probability(k, -d); }
+
+  // Hot-loop access. row(k, ey, ez) points at the entry e = (box.lo.x, ey, ez); it is
+  // valid for box.width() entries; nullptr when (ey, ez) lies outside the box.
+  const OffsetBox& box() const { return box_; }
+  const double* row(int k, int ey, int ez) const;
+  const double* log_row(int k, int ey, int ez) const;
+  double outside(int k) const { return outside_[static_cast<std::size_t>(k)]; }
+  double log_outside(int k) const;
+
+ private:
+  std::size_t index(int ey, int ez) const;
+
+  std::string name_;
+  std::vector<plume::Observation> outcomes_;
+  OffsetBox box_;
+  std::vector<Eigen::ArrayXd> tables_;
+  std::vector<Eigen::ArrayXd> log_tables_;
+  std::vector<double> outside_;
+};
+
+}  // namespace olfsearch::inference

@@ -1,0 +1,138 @@
+#pragma once
+// The posterior over the source position on a box of candidate sites (DESIGN §2): the
+// updater of the POMDP vocabulary. World-agnostic: it sees the world only through a
+// Likelihood, so the lattice and the isotropic world share it.
+//
+// Storage: unnormalised weights in one Eigen array (x fastest, then y, then z), a scale
+// that normalises them, and per row (y, z) the live segment [lo, hi] outside which every
+// weight is exactly 0. Every pass runs over live segments only, so its cost follows the
+// live support, which shrinks as the cones of successive hits nest.
+//
+// Invariants, after every operation: weights finite and >= 0, no NaN; the probabilities
+// sum to 1 within 1e-12 relative (renormalised physically whenever the raw total leaves
+// [1e-200, 1e200], so a million consecutive misses keep it valid).
+
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "inference/likelihood.hpp"
+#include "plume/observation.hpp"
+#include "plume/site.hpp"
+
+namespace olfsearch::inference {
+
+// A box of sites, bounds inclusive.
+struct SiteBox {
+  plume::Site lo;
+  plume::Site hi;
+
+  bool contains(plume::Site s) const {
+    return s.x >= lo.x && s.x <= hi.x && s.y >= lo.y && s.y <= hi.y && s.z >= lo.z && s.z <= hi.z;
+  }
+  int width() const { return hi.x - lo.x + 1; }
+  int rows() const { return hi.y - lo.y + 1; }
+  int layers() const { return hi.z - lo.z + 1; }
+  std::size_t volume() const {
+    return static_cast<std::size_t>(width()) * static_cast<std::size_t>(rows()) *
+           static_cast<std::size_t>(layers());
+  }
+};
+
+// The predictive law of the next step at a site: the source is found there, or outcome k
+// of the likelihood is observed. found + sum(outcome) = 1.
+struct Predictive {
+  double found = 0.0;
+  std::vector<double> outcome;
+};
+
+class Posterior {
+ public:
+  // Uniform over `box`. The caller applies the first contact with update(), which also
+  // confines the support to that contact's cone.
+  Posterior(std::shared_ptr<const Likelihood> likelihood, SiteBox box);
+
+  // Bayes' rule for observing `o` at `searcher`, which is not the source: the mass at
+  // `searcher` becomes 0, every other weight is multiplied by P(o | source).
+  // Throws std::domain_error if the observation is impossible under the posterior
+  // (total mass 0), leaving the posterior unchanged.
+  void update(plume::Site searcher, plume::Observation o);
+  // Only the visit: the source is not at `site` (used by policies that plan).
+  void exclude(plume::Site site);
+
+  Predictive predictive(plume::Site searcher) const;
+
+  double entropy_nats() const;
+  double entropy_bits() const;
+  // Posterior mass of the source being at `s` (0 outside the box).
+  double mass(plume::Site s) const;
+  // The most probable site; ties go to the lowest (z, y, x) in storage order.
+  plume::Site map_site() const;
+  // Posterior mean of the source position.
+  std::array<double, 3> mean() const;
+  // Number of cells with positive mass.
+  std::size_t live_cells() const;
+  // The smallest box holding every live cell.
+  SiteBox live_box() const;
+  // Sum of the probabilities (1 within the tolerance above); for tests and diagnostics.
+  double total() const;
+
+  const SiteBox& box() const { return box_; }
+  const Likelihood& likelihood() const { return *likelihood_; }
+
+  // Read access for planners that run their own fused passes (infotaxis): the raw
+  // weights, the factor that turns them into probabilities, and the live segment of each
+  // row. Row r covers sites (box.lo.x + i, box.lo.y + r % rows, box.lo.z + r / rows).
+  struct Segment {
+    int lo = 0;  // first live column index, inclusive
+    int hi = -1;  // last live column index, inclusive; hi < lo for an empty row
+  };
+  const Eigen::ArrayXd& weights() const { return weights_; }
+  // log w of the raw weights, for planners that need the log-posterior without a
+  // logarithm per cell per step: log w where w > 0, some finite value where w = 0. The
+  // first call computes it (one vectorised pass); from then on every update keeps it
+  // current by adding log-likelihood table entries, and it is recomputed exactly whenever
+  // the weights are renormalised physically. A posterior never asked pays nothing. The
+  // first call mutates a cache: do not make it concurrently with other calls.
+  const Eigen::ArrayXd& log_weights() const;
+  double scale() const { return scale_; }
+  const std::vector<Segment>& segments() const { return segments_; }
+  std::size_t row_index(int y, int z) const;
+
+ private:
+  std::shared_ptr<const Likelihood> likelihood_;
+  SiteBox box_;
+  Eigen::ArrayXd weights_;
+  double scale_ = 1.0;
+  std::vector<Segment> segments_;
+  // The raw weight sum of each row, kept current by every operation, so that rows an
+  // observation leaves unchanged are never read.
+  std::vector<double> row_sums_;
+  Eigen::ArrayXd columns_;  // the x coordinate of each column, for mean()
+  mutable Eigen::ArrayXd log_weights_;
+  mutable bool log_tracked_ = false;
+
+  void compute_log_weights() const;
+
+  bool is_possible(plume::Site searcher, int outcome) const;
+  // Trims zeros off both ends of row r's segment (its sum is unchanged).
+  void trim_row(std::size_t r);
+  // Recomputes row r's sum from its weights and trims its segment.
+  void refresh_row(std::size_t r);
+  // Sums the rows, renormalising the weights physically when the total leaves
+  // [1e-200, 1e200], and sets scale_.
+  void refresh_total();
+};
+
+// The prior of the lattice search after its first contact (DESIGN §2): the contact's cone
+// from the patch's origin P up to `depth` rows upwind of P, weighted by the contact's
+// likelihood. The default depth is twice the start's distance downwind of the source; the
+// searcher is assumed to know that much of the scenario.
+Posterior lattice_prior(std::shared_ptr<const Likelihood> likelihood, plume::Site searcher,
+                        plume::Observation contact, int depth);
+
+}  // namespace olfsearch::inference

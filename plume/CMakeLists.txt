@@ -1,0 +1,15 @@
+olfsearch_module(plume
+  SOURCES
+    site.cpp
+    move.cpp
+    observation.cpp
+    random.cpp
+    plume_params.cpp
+    lattice_law.cpp
+    exact_sampler.cpp
+    brute_force_plume.cpp
+    lattice_world.cpp
+    isotropic_model.cpp
+    isotropic_world.cpp
+  DEPENDS
+    Eigen3::Eigen Boost::headers olfsearch_pcg)

@@ -1,0 +1,79 @@
+#include "plume/plume_params.hpp"
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+#include <vector>
+
+namespace olfsearch::plume {
+
+namespace {
+
+// The shortest text that reads back as v: what the user typed, in the common case.
+std::string show(double v) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return std::string(buffer, result.ptr);
+}
+
+void require_probability(const char* name, double v) {
+  if (!(v >= 0.0 && v <= 1.0)) {  // also refuses NaN
+    throw std::invalid_argument(std::string("plume parameter ") + name +
+                                " is a probability and must lie in [0, 1], got " + show(v));
+  }
+}
+
+double parse_probability(const std::string& field, const std::string& whole) {
+  const char* begin = field.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(begin, &end);
+  // Leading blanks are tolerated by strtod; trailing ones are checked here.
+  while (end != nullptr && (*end == ' ' || *end == '\t')) ++end;
+  if (field.empty() || end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
+    throw std::invalid_argument("malformed wind '" + whole + "': '" + field +
+                                "' is not a number (expected pL,p0,pR, e.g. 0.3,0.4,0.3)");
+  }
+  return v;
+}
+
+}  // namespace
+
+void PlumeParams::validate() const {
+  require_probability("p_left (pL)", p_left);
+  require_probability("p_stay (p0)", p_stay);
+  require_probability("p_right (pR)", p_right);
+  require_probability("p_stall", p_stall);
+  require_probability("decay", decay);
+  const double sum = p_left + p_stay + p_right;
+  if (std::abs(sum - 1.0) > 1e-9) {
+    throw std::invalid_argument("the x increment probabilities pL + p0 + pR must sum to 1, got " +
+                                show(p_left) + " + " + show(p_stay) + " + " + show(p_right) +
+                                " = " + show(sum));
+  }
+}
+
+PlumeParams parse_wind(const std::string& text) {
+  std::vector<std::string> fields;
+  std::string::size_type start = 0;
+  while (true) {
+    const auto comma = text.find(',', start);
+    fields.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (fields.size() != 3) {
+    throw std::invalid_argument("malformed wind '" + text + "': expected three probabilities pL,p0,pR, got " +
+                                std::to_string(fields.size()) + " field(s)");
+  }
+  PlumeParams params;
+  params.p_left = parse_probability(fields[0], text);
+  params.p_stay = parse_probability(fields[1], text);
+  params.p_right = parse_probability(fields[2], text);
+  params.validate();
+  return params;
+}
+
+}  // namespace olfsearch::plume

@@ -1,0 +1,59 @@
+#pragma once
+// A world: where the source is, what the searcher senses, and how moves act. The
+// episode loop (eval/) and the conformance tests see worlds only through this interface,
+// so the paper's lattice plume and the isotropic Poisson-hit benchmark are two
+// implementations of it, not two code paths.
+//
+// A world is immutable after construction and shared by the threads of a run; every
+// random draw comes from the Rng handed in, so a world is deterministic given its stream.
+
+#include <memory>
+#include <span>
+#include <string>
+
+#include "plume/move.hpp"
+#include "plume/observation.hpp"
+#include "plume/random.hpp"
+#include "plume/site.hpp"
+
+namespace olfsearch::plume {
+
+// The state at t = 0: where the source is (hidden from the searcher), where the searcher
+// stands, and the contact it has just made there.
+struct Start {
+  Site source;
+  Site searcher;
+  Observation contact;
+};
+
+class World {
+ public:
+  virtual ~World() = default;
+
+  virtual std::string name() const = 0;
+  virtual int dimensions() const = 0;
+
+  // The moves the searcher may choose from, in the world's fixed tie-break order.
+  virtual std::span<const Move> moves() const = 0;
+  // Where `m` leads from `from`. The lattice adds the step; a bounded world keeps the
+  // searcher in place when the step would leave it.
+  virtual Site apply(Site from, Move m) const = 0;
+
+  // Draws the hidden source, the start and the first contact.
+  virtual Start first_contact(Rng& rng) const = 0;
+  // Draws what the searcher senses at `searcher` when the source is at `source` (the
+  // searcher is not on the source: that ends the episode before any observation).
+  virtual Observation observe(Site source, Site searcher, Rng& rng) const = 0;
+
+  // Whether a searcher at `from` can still reach `source` under the move rules. The
+  // lattice searcher never moves downwind, so once it is upwind of the source's row the
+  // source is stranded for good and the episode can end at once with that status.
+  virtual bool can_reach(Site /*source*/, Site /*from*/) const { return true; }
+
+  // The least number of moves from `from` to `to` when `to` can be reached (planners
+  // weigh distance with it). The default counts unit steps along one axis at a time
+  // (Manhattan); the lattice allows diagonal steps upwind.
+  virtual long min_steps(Site from, Site to) const { return (to - from).manhattan(); }
+};
+
+}  // namespace olfsearch::plume

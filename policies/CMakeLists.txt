@@ -1,0 +1,20 @@
+olfsearch_module(policies
+  SOURCES
+    parameters.cpp
+    registry.cpp
+    lattice_requirement.cpp
+    passive.cpp
+    max_likelihood.cpp
+    cone.cpp
+    pruned.cpp
+    move_evaluation.cpp
+    infotaxis.cpp
+    posterior_moves.cpp
+    greedy.cpp
+    mean_distance.cpp
+    voting.cpp
+    most_likely.cpp
+    thompson.cpp
+    random_walk.cpp
+  DEPENDS
+    olfsearch::inference)

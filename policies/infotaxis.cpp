@@ -1,0 +1,158 @@
+#include "policies/infotaxis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace olfsearch::policies {
+
+namespace {
+
+using ConstSegment = Eigen::Map<const Eigen::ArrayXd>;
+using Segment = Eigen::Map<Eigen::ArrayXd>;
+
+constexpr double kTieTolerance = 1e-12;
+
+bool better(double value, double best) {
+  return value < best - kTieTolerance * std::max(1.0, std::abs(best));
+}
+
+}  // namespace
+
+InfotaxisPolicy::InfotaxisPolicy() {
+  parameters_.declare({"strand_price", 0.0, 0.0, 100.0,
+                       "nats added per unit of posterior mass a move strands for good (0 = plain infotaxis)"});
+  parameters_.declare({"strand_cap", 1.0, 0.0, 1.0,
+                       "moves stranding more posterior mass than this are ruled out (1 = no cap)"});
+  parameters_.declare({"distance_weight", 0.0, 0.0, 10.0,
+                       "nats added per expected step from the destination to a reachable source"});
+  parameters_.declare({"horizon", 1.0, 1.0, 4.0,
+                       "moves looked ahead by an exhaustive tree over moves and outcomes", true});
+  parameters_.declare({"discount", 1.0, 0.0, 1.0,
+                       "weight of the rest of the tree against the first move's own cost (horizon > 1)"});
+}
+
+InfotaxisPolicy::Settings InfotaxisPolicy::settings() const {
+  return {get("strand_price"), get("strand_cap"), get("distance_weight"),
+          static_cast<int>(get("horizon")), get("discount")};
+}
+
+void InfotaxisPolicy::reset(const EpisodeStart& start) {
+  world_ = start.world;
+  scores_.clear();
+}
+
+Decision InfotaxisPolicy::act(const Knowledge& k) {
+  if (k.posterior == nullptr) throw std::logic_error("infotaxis needs the posterior");
+  world_ = k.world;
+  const Settings s = settings();
+  best_value(BeliefView::of(*k.posterior), k.position, s.horizon, s, &scores_, &chosen_);
+  return Decision::go(scores_[chosen_].move);
+}
+
+double InfotaxisPolicy::best_value(const BeliefView& b, plume::Site from, int depth, const Settings& s,
+                                   std::vector<Scored>* scores, std::size_t* chosen) {
+  const auto moves = world_->moves();
+  const std::size_t level = static_cast<std::size_t>(depth - 1);
+  if (looks_.size() <= level) looks_.resize(level + 1);
+  if (scratch_.size() < level) scratch_.resize(level);
+
+  const BeliefTotals t = totals(b);
+  std::vector<Scored> local;
+  std::vector<Scored>& out = scores != nullptr ? *scores : local;
+  out.clear();
+
+  for (const plume::Move m : moves) {
+    const plume::Site dest = world_->apply(from, m);
+    MoveLook& look = looks_[level];
+    look_at(b, t, dest, look);
+
+    Scored x{m, dest, 0.0, look.expected_entropy, 0.0, true};
+    double cost = look.expected_entropy;
+    if (s.strand_price > 0.0 || s.strand_cap < 1.0) {
+      x.stranded = stranded_mass(b, *world_, dest);
+      cost += s.strand_price * x.stranded;
+      x.allowed = x.stranded <= s.strand_cap;
+    }
+    if (s.distance_weight > 0.0) cost += s.distance_weight * expected_steps(b, *world_, dest).mean_steps;
+
+    double value = cost;
+    if (depth > 1 && s.discount > 0.0) {
+      // The rest of the tree: for every outcome at dest, the best value from there.
+      double rest = 0.0;
+      const std::vector<double> p_outcome = look.p_outcome;  // looks_[level] is reused below
+      for (int k = 0; k < static_cast<int>(p_outcome.size()); ++k) {
+        const double p = p_outcome[static_cast<std::size_t>(k)];
+        if (p <= 0.0) continue;
+        Scratch& sc = scratch_[level - 1];
+        // The posterior after observing outcome k at dest (which did not hold the source).
+        const auto& box = b.shape->box();
+        const auto& lik = b.shape->likelihood();
+        const auto& tbox = lik.box();
+        const auto width = static_cast<std::size_t>(box.width());
+        if (sc.weights.size() != static_cast<Eigen::Index>(box.volume())) {
+          sc.weights.setZero(static_cast<Eigen::Index>(box.volume()));
+          sc.log_weights.setZero(static_cast<Eigen::Index>(box.volume()));
+        }
+        sc.segments = *b.segments;
+        const auto rows = static_cast<std::size_t>(box.rows());
+        for (std::size_t r = 0; r < sc.segments.size(); ++r) {
+          const auto seg = sc.segments[r];
+          if (seg.hi < seg.lo) continue;
+          const int y = box.lo.y + static_cast<int>(r % rows);
+          const int z = box.lo.z + static_cast<int>(r / rows);
+          const auto cell = r * width + static_cast<std::size_t>(seg.lo);
+          const auto n = static_cast<Eigen::Index>(seg.hi - seg.lo + 1);
+          Segment w(sc.weights.data() + cell, n);
+          Segment lw(sc.log_weights.data() + cell, n);
+          w = ConstSegment(b.weights + cell, n);
+          lw = ConstSegment(b.log_weights + cell, n);
+          const int ey = y - dest.y;
+          const int ez = z - dest.z;
+          for (int i = seg.lo; i <= seg.hi; ++i) {
+            const int ex = box.lo.x + i - dest.x;
+            const plume::Offset e{ex, ey, ez};
+            const auto c = r * width + static_cast<std::size_t>(i);
+            if (tbox.contains(e)) {
+              const double* row = lik.row(k, ey, ez);
+              const double* log_row = lik.log_row(k, ey, ez);
+              sc.weights[static_cast<Eigen::Index>(c)] *= row[ex - tbox.lo.x];
+              sc.log_weights[static_cast<Eigen::Index>(c)] += log_row[ex - tbox.lo.x];
+            } else {
+              sc.weights[static_cast<Eigen::Index>(c)] *= lik.outside(k);
+              sc.log_weights[static_cast<Eigen::Index>(c)] += lik.log_outside(k);
+            }
+          }
+        }
+        if (box.contains(dest)) {
+          const auto c = b.shape->row_index(dest.y, dest.z) * width + static_cast<std::size_t>(dest.x - box.lo.x);
+          sc.weights[static_cast<Eigen::Index>(c)] = 0.0;
+        }
+        const BeliefView next{b.shape, sc.weights.data(), sc.log_weights.data(), &sc.segments, b.scale / p};
+        rest += p * best_value(next, dest, depth - 1, s, nullptr, nullptr);
+      }
+      value = (1.0 - s.discount) * cost + s.discount * rest;
+    }
+    x.value = value;
+    out.push_back(x);
+  }
+
+  // The best allowed move; when the cap rules every move out, the one stranding least.
+  const bool any_allowed = std::any_of(out.begin(), out.end(), [](const Scored& x) { return x.allowed; });
+  std::size_t best = out.size();
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (any_allowed && !out[i].allowed) continue;
+    if (best == out.size()) {
+      best = i;
+      continue;
+    }
+    const double vi = any_allowed ? out[i].value : out[i].stranded;
+    const double vb = any_allowed ? out[best].value : out[best].stranded;
+    if (better(vi, vb)) best = i;
+  }
+  if (chosen != nullptr) *chosen = best;
+  return out[best].value;
+}
+
+}  // namespace olfsearch::policies

@@ -1,0 +1,94 @@
+#pragma once
+// Infotaxis (Vergassola, Villermaux & Shraiman 2007) on any world with a posterior: among
+// the legal moves (the lattice's stay included) the one that minimises the expected
+// entropy of the posterior after the observation at its destination; finding the source
+// there counts as entropy 0, and a lattice hit's direction is part of the outcome.
+// With its default parameters it is that plain, published planner.
+//
+// Overshoot. The lattice searcher never moves downwind, so a move upwind abandons for good
+// the mass in the rows it leaves: if the source was there, it is stranded. Plain
+// infotaxis values the information an upwind step brings and ignores what it strands.
+// Declared parameters let the planner weigh that:
+//   strand_price     nats added per unit of posterior mass the move strands (the
+//                    probability that it strands the source); 0 = ignore.
+//   strand_cap       moves that would strand more than this mass are ruled out (unless
+//                    every move would: then the one that strands least); 1 = no cap.
+//   distance_weight  nats added per expected step from the destination to a reachable
+//                    source; pulls the planner toward the mass (0 = pure infotaxis).
+//   horizon          moves looked ahead, with an exhaustive tree over moves and outcomes
+//                    (1 = greedy, as published; cost grows as (moves x outcomes)^horizon).
+//   discount         how a horizon > 1 planner mixes the costs: the value of a move is
+//                    (1 - discount) * its own cost + discount * the expected best value
+//                    of the rest of the tree; 0 chooses exactly as horizon 1, 1 values
+//                    only the entropy at the end of the horizon (N-step infotaxis).
+// Ties: the first move in World::moves() order among those whose value is within 1e-12
+// (relative) of the best.
+
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include "policies/move_evaluation.hpp"
+#include "policies/policy.hpp"
+
+namespace olfsearch::policies {
+
+class InfotaxisPolicy final : public Policy {
+ public:
+  static constexpr std::string_view kName = "infotaxis";
+  static constexpr std::string_view kSummary =
+      "the move minimising the expected posterior entropy after its observation; "
+      "optional prices on stranded mass and distance, and an N-step lookahead";
+
+  InfotaxisPolicy();
+
+  std::string name() const override { return std::string(kName); }
+  BeliefNeed needs() const override { return BeliefNeed::posterior; }
+  void reset(const EpisodeStart& start) override;
+  // Throws std::logic_error without a posterior.
+  Decision act(const Knowledge& k) override;
+  std::unique_ptr<Policy> clone() const override { return std::make_unique<InfotaxisPolicy>(*this); }
+
+  // The value of every legal move of the last decision, in World::moves() order (for
+  // tests, trajectories and diagnostics).
+  struct Scored {
+    plume::Move move;
+    plume::Site destination;
+    double value = 0.0;
+    double expected_entropy = 0.0;
+    double stranded = 0.0;
+    bool allowed = true;  // false when strand_cap rules it out
+  };
+  const std::vector<Scored>& last_scores() const { return scores_; }
+  // The index in last_scores() of the move chosen.
+  std::size_t last_choice() const { return chosen_; }
+
+ private:
+  struct Settings {
+    double strand_price = 0.0;
+    double strand_cap = 1.0;
+    double distance_weight = 0.0;
+    int horizon = 1;
+    double discount = 1.0;
+  };
+  Settings settings() const;
+
+  // The one-step cost of every move from `from` under belief `b`, and the value of the
+  // best one looking `depth` moves ahead.
+  double best_value(const BeliefView& b, plume::Site from, int depth, const Settings& s,
+                    std::vector<Scored>* scores, std::size_t* chosen);
+
+  // Scratch posteriors for the lookahead tree, one per depth level, reused across steps.
+  struct Scratch {
+    Eigen::ArrayXd weights;
+    Eigen::ArrayXd log_weights;
+    std::vector<inference::Posterior::Segment> segments;
+  };
+  std::vector<Scratch> scratch_;
+  std::vector<MoveLook> looks_;
+  std::vector<Scored> scores_;
+  std::size_t chosen_ = 0;
+  const plume::World* world_ = nullptr;
+};
+
+}  // namespace olfsearch::policies

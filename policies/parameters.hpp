@@ -1,0 +1,43 @@
+#pragma once
+// A policy's numeric parameters, declared once (name, default, bounds, meaning) and then
+// read by the command line, config files, reports and the tuner.
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace olfsearch::policies {
+
+struct ParameterSpec {
+  std::string name;
+  double default_value = 0.0;
+  double lower = 0.0;  // inclusive
+  double upper = 0.0;  // inclusive
+  std::string meaning;
+  bool integer = false;  // only whole numbers are accepted
+};
+
+class ParameterSet {
+ public:
+  // Throws std::logic_error for a duplicate name or a default outside its bounds.
+  void declare(ParameterSpec spec);
+
+  // Throws std::invalid_argument naming the parameter (and listing the declared ones
+  // for an unknown name) when the name is unknown or the value is out of bounds, not
+  // finite, or not whole for an integer parameter.
+  void set(const std::string& name, double value);
+  double get(const std::string& name) const;
+  bool has(const std::string& name) const;
+
+  const std::vector<ParameterSpec>& specs() const { return specs_; }
+  const ParameterSpec& spec(const std::string& name) const;
+  // Current values in declaration order.
+  std::vector<std::pair<std::string, double>> values() const;
+  void reset_to_defaults();
+
+ private:
+  std::vector<ParameterSpec> specs_;
+  std::map<std::string, double> values_;
+};
+
+}  // namespace olfsearch::policies

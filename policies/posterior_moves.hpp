@@ -1,0 +1,57 @@
+#pragma once
+// What the heuristics of the isotropic benchmark (Loisy & Eloy 2022) share: the checks
+// that an episode gives a policy what it needs, the deterministic choice among scored
+// moves, and the posterior's marginals along each axis, from which Manhattan-distance
+// sums and half-space masses follow in O(cells + moves x side) rather than
+// O(cells x moves).
+
+#include <array>
+#include <cstddef>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "inference/posterior.hpp"
+#include "plume/site.hpp"
+#include "plume/world.hpp"
+#include "policies/policy.hpp"
+
+namespace olfsearch::policies {
+
+// The world of `start`; throws std::invalid_argument naming `policy` when there is none.
+const plume::World& require_world(const EpisodeStart& start, std::string_view policy);
+// The posterior of `k`; throws std::logic_error naming `policy` when there is none.
+const inference::Posterior& require_posterior(const Knowledge& k, std::string_view policy);
+// Throws std::invalid_argument naming `policy`, the world and `reason` when `world` is the
+// lattice plume, whose searcher never moves downwind (so sources it has passed are out of
+// reach for good and a distance to them means nothing).
+void refuse_lattice(const plume::World& world, std::string_view policy, std::string_view reason);
+
+// Relative tolerance under which two scores tie (as infotaxis, policies/infotaxis.hpp), so
+// that moves a symmetric posterior makes equal up to rounding tie deterministically.
+inline constexpr double kScoreTieTolerance = 1e-12;
+
+// The first index whose score lies within kScoreTieTolerance (relative, floor 1) of the
+// smallest (largest) score: with scores in World::moves() order, ties go to the earlier
+// move. Throws std::invalid_argument for no scores.
+std::size_t first_best_min(std::span<const double> scores);
+std::size_t first_best_max(std::span<const double> scores);
+
+// The posterior's raw weights summed along every axis but one: along[a][i] is the weight
+// of the sources whose coordinate a is box.lo[a] + i. Probabilities are weight * scale.
+struct Marginals {
+  plume::Site lo;  // the posterior box's low corner
+  std::array<std::vector<double>, 3> along;
+  double scale = 1.0;
+};
+Marginals marginals(const inference::Posterior& posterior);
+
+// The posterior mean of the Manhattan distance |s - site|_1 (site anywhere), from the
+// marginals: sum over axes of E|s_a - site_a|.
+double mean_manhattan_distance(const Marginals& m, plume::Site site);
+
+// The posterior probability that the source's coordinate `axis` (0, 1, 2) is below
+// (`sign` = -1) or above (`sign` = +1) `value`.
+double half_space_mass(const Marginals& m, int axis, int sign, int value);
+
+}  // namespace olfsearch::policies

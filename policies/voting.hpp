@@ -1,0 +1,58 @@
+#pragma once
+// The voting policy (Cassandra, Kaelbling & Kurien 1996; a heuristic of the isotropic
+// benchmark of Loisy & Eloy 2022), defined here for any world: every candidate source s
+// votes, with its posterior mass, for each move that would be optimal were the source
+// known to be at s, i.e. each move m whose destination r' = apply(r, m) can still reach s
+// and lies strictly nearer to it, World::min_steps(r', s) < World::min_steps(r, s). The
+// move with the most votes wins.
+//
+// In the isotropic world (Manhattan distance, one axis per move) a source votes for the
+// step toward it along every axis where it differs from the searcher, so the votes of the
+// move -x are the posterior mass of the half-space {s.x < r.x}, and so on: the policy
+// moves along the axis direction that carries the most posterior mass. It computes them
+// that way, from the posterior's marginals. Loisy & Eloy's code instead splits space into
+// cones around the axes (|s_perp| <= |s_axis|); the half-space rule is the literal
+// "every source votes for the moves that bring the searcher nearer".
+//
+// Ties: the first move in World::moves() order among those within kScoreTieTolerance of
+// the best. On the lattice the sources downwind of the searcher vote for nothing (it can
+// never reach them again), a stay is never voted for, and the lattice's min_steps (a
+// diagonal step upwind counts one) decides which of the other moves bring a source nearer.
+
+#include <string_view>
+#include <vector>
+
+#include "inference/posterior.hpp"
+#include "plume/world.hpp"
+#include "policies/policy.hpp"
+
+namespace olfsearch::policies {
+
+class VotingPolicy final : public Policy {
+ public:
+  static constexpr std::string_view kName = "voting";
+  static constexpr std::string_view kSummary =
+      "every candidate source votes with its posterior mass for the moves that bring the searcher nearer; "
+      "the most voted move wins";
+
+  std::string name() const override { return std::string(kName); }
+  BeliefNeed needs() const override { return BeliefNeed::posterior; }
+  void reset(const EpisodeStart& start) override;
+  // Throws std::logic_error without a posterior.
+  Decision act(const Knowledge& k) override;
+  std::unique_ptr<Policy> clone() const override { return std::make_unique<VotingPolicy>(*this); }
+
+  // The votes of each move at the last decision, in World::moves() order.
+  const std::vector<double>& last_scores() const { return scores_; }
+
+ private:
+  std::vector<double> scores_;
+};
+
+// The votes of every move of `world` from `from`, by the definition above, source by
+// source (O(cells x moves)); the policy's answer in any world, and the reference its
+// half-space computation is tested against in the isotropic world.
+std::vector<double> votes_by_source(const plume::World& world, const inference::Posterior& posterior,
+                                    plume::Site from);
+
+}  // namespace olfsearch::policies

@@ -1,0 +1,112 @@
+// Kill and resume: an olfsearch run killed with SIGKILL part-way, then started again with
+// the same command and --checkpoint, ends with exactly the records and statistics of a
+// run never interrupted.
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/cli/process.hpp"
+
+namespace olfsearch::test {
+namespace {
+
+const std::string kBinary = OLFSEARCH_BINARY;
+
+// A report without what depends on how it ran (time, threads, ranks).
+nlohmann::json without_cost(nlohmann::json report) {
+  if (report.is_array()) {
+    for (auto& r : report) r = without_cost(r);
+    return report;
+  }
+  for (const char* key : {"wall_seconds", "episodes_per_second", "threads", "ranks"}) report.erase(key);
+  return report;
+}
+
+std::vector<std::string> with_outputs(std::vector<std::string> argv, const ScratchDir& dir, const std::string& tag) {
+  argv.insert(argv.end(), {"--json", (dir / (tag + ".json")).string(), "--csv", (dir / (tag + ".csv")).string()});
+  return argv;
+}
+
+// Starts `argv`, waits until its checkpoint holds at least `records` records, kills it
+// with SIGKILL, and returns how many it held then.
+long kill_after(const std::vector<std::string>& argv, const std::filesystem::path& checkpoint, long records,
+                const ScratchDir& dir) {
+  Child child(argv, dir / "killed.out", dir / "killed.err");
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (count_lines(read_file(checkpoint)) < 1 + records) {
+    if (!child.running() || std::chrono::steady_clock::now() > deadline) {
+      ADD_FAILURE() << "the run ended (or stalled) before it could be killed: " << child.err();
+      return 0;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  EXPECT_TRUE(child.running()) << "the run finished before the kill: make it longer";
+  child.kill(SIGKILL);
+  const int status = child.wait();
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  return count_lines(read_file(checkpoint)) - 1;
+}
+
+TEST(ResumedRun, AKilledEvaluationResumedWithTheSameCommandEqualsAnUninterruptedOne) {
+  const ScratchDir dir;
+  const std::string checkpoint = (dir / "run.ckpt").string();
+  // Long enough (a few seconds uninterrupted) that the kill lands mid-way.
+  const std::vector<std::string> command{kBinary,   "evaluate", "--policy",   "max-likelihood", "--start",
+                                         "2,30",    "--seed",   "4",          "--episodes",     "600",
+                                         "--threads", "2",      "--checkpoint", checkpoint};
+  const long stored = kill_after(command, checkpoint, 60, dir);
+  ASSERT_GE(stored, 60);
+  ASSERT_LT(stored, 600);
+  // As a crash in the middle of a write would leave it.
+  write_file(checkpoint, read_file(checkpoint) + "0\t17\t12345");
+
+  const Result resumed = run(with_outputs(command, dir, "resumed"), dir);
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("resuming from the checkpoint"), std::string::npos) << resumed.err;
+  EXPECT_NE(resumed.err.find("a torn last line discarded"), std::string::npos) << resumed.err;
+  EXPECT_EQ(count_lines(read_file(checkpoint)), 1 + 600);
+
+  std::vector<std::string> plain(command.begin(), command.end() - 2);
+  const Result uninterrupted = run(with_outputs(plain, dir, "plain"), dir);
+  ASSERT_EQ(uninterrupted.status, 0) << uninterrupted.err;
+  EXPECT_EQ(read_file(dir / "resumed.csv"), read_file(dir / "plain.csv"));
+  EXPECT_EQ(without_cost(nlohmann::json::parse(read_file(dir / "resumed.json"))),
+            without_cost(nlohmann::json::parse(read_file(dir / "plain.json"))));
+
+  // Run once more: the checkpoint is complete, so nothing runs and nothing is appended.
+  const Result again = run(with_outputs(command, dir, "again"), dir);
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(count_lines(read_file(checkpoint)), 1 + 600);
+  EXPECT_EQ(read_file(dir / "again.csv"), read_file(dir / "plain.csv"));
+}
+
+TEST(ResumedRun, AKilledComparisonResumesEveryPolicyFromOneCheckpoint) {
+  const ScratchDir dir;
+  const std::string checkpoint = (dir / "compare.ckpt").string();
+  const std::vector<std::string> command{kBinary,   "compare", "--policies", "cone,max-likelihood", "--start",
+                                         "-1,30",   "--seed",  "9",          "--episodes",          "400",
+                                         "--threads", "2",     "--checkpoint", checkpoint};
+  // The kill lands after the first policy finished, during the second.
+  const long stored = kill_after(command, checkpoint, 450, dir);
+  ASSERT_GE(stored, 450);
+  ASSERT_LT(stored, 800);
+
+  const Result resumed = run(with_outputs(command, dir, "resumed"), dir);
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  std::vector<std::string> plain(command.begin(), command.end() - 2);
+  const Result uninterrupted = run(with_outputs(plain, dir, "plain"), dir);
+  ASSERT_EQ(uninterrupted.status, 0) << uninterrupted.err;
+  EXPECT_EQ(read_file(dir / "resumed.csv"), read_file(dir / "plain.csv"));
+  EXPECT_EQ(without_cost(nlohmann::json::parse(read_file(dir / "resumed.json"))),
+            without_cost(nlohmann::json::parse(read_file(dir / "plain.json"))));
+}
+
+}  // namespace
+}  // namespace olfsearch::test

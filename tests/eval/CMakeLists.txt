@@ -1,0 +1,6 @@
+# tests of eval/ (one binary per source file under test)
+olfsearch_test(eval_fits_test SOURCES fits_test.cpp DEPENDS olfsearch::eval olfsearch_test_support)
+olfsearch_test(eval_tuner_test SOURCES tuner_test.cpp DEPENDS olfsearch::eval)
+olfsearch_test(eval_checkpoint_test SOURCES checkpoint_test.cpp DEPENDS olfsearch::eval)
+olfsearch_test(eval_results_store_test SOURCES results_store_test.cpp DEPENDS olfsearch::eval SQLite::SQLite3)
+olfsearch_test(eval_distributed_test SOURCES distributed_test.cpp DEPENDS olfsearch::eval)

@@ -1,0 +1,7 @@
+# tests of inference/ (one binary per source file under test)
+foreach(unit likelihood lattice_likelihood posterior posterior_predictive)
+  olfsearch_test(inference_${unit}_test SOURCES ${unit}_test.cpp
+                 DEPENDS olfsearch::inference olfsearch_test_support)
+endforeach()
+olfsearch_test(inference_isotropic_likelihood_test SOURCES isotropic_likelihood_test.cpp
+               DEPENDS olfsearch::inference olfsearch_test_support)

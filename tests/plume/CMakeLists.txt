@@ -1,0 +1,7 @@
+# tests of plume/ (one binary per source file under test)
+foreach(unit site move observation random plume_params lattice_law exact_sampler brute_force_plume lattice_world)
+  olfsearch_test(plume_${unit}_test SOURCES ${unit}_test.cpp DEPENDS olfsearch::plume olfsearch_test_support)
+endforeach()
+foreach(unit isotropic_model isotropic_world)
+  olfsearch_test(plume_${unit}_test SOURCES ${unit}_test.cpp DEPENDS olfsearch::plume olfsearch_test_support)
+endforeach()

@@ -1,0 +1,7 @@
+# tests of policies/ (one binary per source file under test)
+olfsearch_test(policies_infotaxis_test SOURCES infotaxis_test.cpp DEPENDS olfsearch::policies)
+foreach(unit parameters registry passive cone pruned max_likelihood)
+  olfsearch_test(policies_${unit}_test SOURCES ${unit}_test.cpp DEPENDS olfsearch::policies)
+endforeach()
+# The contract of every registered policy, run through the episode loop of eval/.
+olfsearch_test(policies_conformance_test SOURCES conformance_test.cpp DEPENDS olfsearch::eval)

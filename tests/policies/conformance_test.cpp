@@ -1,0 +1,137 @@
+// One contract, checked for every policy of the built-in registry (value-parameterised by
+// name, so that a newly registered policy is checked without a line here): it makes legal
+// moves only, reset() restores a fresh episode, the same seed gives the same trajectory,
+// and from a start three rows downwind of the source it finds the source, in every
+// episode for the policies that never miss, and otherwise at the rate the policy's own
+// allowance states.
+
+#include <cstdlib>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <boost/math/distributions/binomial.hpp>
+#include <gtest/gtest.h>
+
+#include "eval/episode.hpp"
+#include "eval/scenario.hpp"
+#include "policies/registry.hpp"
+
+namespace olfsearch::policies {
+namespace {
+
+eval::Scenario lattice(plume::Site start, long max_steps) {
+  eval::LatticeScenarioConfig config;
+  config.start = start;
+  config.max_steps = max_steps;
+  return eval::make_lattice_scenario(config);
+}
+
+void expect_same(const eval::Trajectory& a, const eval::Trajectory& b) {
+  EXPECT_EQ(a.source, b.source);
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (std::size_t i = 0; i < a.points.size(); ++i) {
+    EXPECT_EQ(a.points[i].step, b.points[i].step);
+    EXPECT_EQ(a.points[i].position, b.points[i].position) << "at point " << i;
+    EXPECT_EQ(a.points[i].observation, b.points[i].observation) << "at point " << i;
+  }
+}
+
+class PolicyConformance : public ::testing::TestWithParam<std::string> {
+ protected:
+  std::unique_ptr<Policy> make() const { return builtin_registry().create(GetParam()); }
+};
+
+TEST_P(PolicyConformance, MakesOnlyLegalLatticeMovesAndNeverFails) {
+  for (const plume::Site start : {plume::Site{0, 8}, plume::Site{3, 8}, plume::Site{-5, 8}}) {
+    const eval::Scenario scenario = lattice(start, 2000);
+    auto policy = make();
+    for (std::uint64_t i = 0; i < 10; ++i) {
+      eval::Trajectory t;
+      const eval::EpisodeRecord r = eval::run_episode(scenario, *policy, 7, i, &t);
+      ASSERT_NE(r.status, eval::EpisodeStatus::error) << r.error;
+      ASSERT_EQ(static_cast<long>(t.points.size()), r.steps + 1);
+      for (std::size_t k = 1; k < t.points.size(); ++k) {
+        const plume::Offset step = t.points[k].position - t.points[k - 1].position;
+        EXPECT_TRUE(std::abs(step.x) <= 1 && (step.y == 0 || step.y == -1) && step.z == 0)
+            << "step " << plume::to_string(step) << " at " << k << " from " << plume::to_string(start);
+      }
+    }
+  }
+}
+
+TEST_P(PolicyConformance, ResetRestoresAFreshEpisode) {
+  const eval::Scenario scenario = lattice({2, 10}, 5000);
+  auto fresh = make();
+  eval::Trajectory expected;
+  const eval::EpisodeRecord first = eval::run_episode(scenario, *fresh, 11, 5, &expected);
+
+  // The same episode after the policy has lived through five others.
+  auto used = make();
+  for (std::uint64_t i = 0; i < 5; ++i) eval::run_episode(scenario, *used, 11, i);
+  eval::Trajectory again;
+  EXPECT_EQ(eval::run_episode(scenario, *used, 11, 5, &again), first);
+  expect_same(again, expected);
+
+  // And a clone taken after use behaves as a fresh policy too.
+  auto cloned = used->clone();
+  eval::Trajectory from_clone;
+  EXPECT_EQ(eval::run_episode(scenario, *cloned, 11, 5, &from_clone), first);
+  expect_same(from_clone, expected);
+}
+
+TEST_P(PolicyConformance, TheSameSeedGivesTheSameTrajectory) {
+  const eval::Scenario scenario = lattice({-3, 12}, 5000);
+  for (std::uint64_t i = 0; i < 3; ++i) {
+    eval::Trajectory a;
+    eval::Trajectory b;
+    const auto ra = eval::run_episode(scenario, *make(), 2024, i, &a);
+    const auto rb = eval::run_episode(scenario, *make(), 2024, i, &b);
+    EXPECT_EQ(ra, rb);
+    expect_same(a, b);
+  }
+}
+
+// The largest miss rate each policy that may miss is allowed from (0, 3), and why.
+// Policies absent here must never miss from there.
+const std::map<std::string, double>& miss_allowances() {
+  static const std::map<std::string, double> allowances{
+      // A random walk strands itself upwind of the source's row about as often as not.
+      {"random-walk", 0.9},
+  };
+  return allowances;
+}
+
+TEST_P(PolicyConformance, FindsTheSourceFromThreeRowsDownwind) {
+  constexpr std::uint64_t kEpisodes = 200;
+  const eval::Scenario scenario = lattice({0, 3}, 10000);
+  auto policy = make();
+  std::uint64_t misses = 0;
+  for (std::uint64_t i = 0; i < kEpisodes; ++i) {
+    const eval::EpisodeRecord r = eval::run_episode(scenario, *policy, 3, i);
+    ASSERT_NE(r.status, eval::EpisodeStatus::error) << r.error;
+    misses += r.found() ? 0 : 1;
+  }
+  const auto allowance = miss_allowances().find(GetParam());
+  if (allowance == miss_allowances().end()) {
+    EXPECT_EQ(misses, 0U) << GetParam() << " missed from (0,3)";
+    return;
+  }
+  // Misses ~ Binomial(n, q) with q <= the allowance; the bound is the binomial quantile
+  // that a correct policy exceeds with probability below 1e-4.
+  const boost::math::binomial_distribution<> law(kEpisodes, allowance->second);
+  const double bound = boost::math::quantile(boost::math::complement(law, 1e-4));
+  EXPECT_LE(static_cast<double>(misses), bound) << GetParam();
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryRegisteredPolicy, PolicyConformance,
+                         ::testing::ValuesIn(builtin_registry().names()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name;
+                           for (const char c : info.param) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace olfsearch::policies
