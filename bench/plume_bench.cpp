@@ -1,8 +1,8 @@
 // Kernels of the world: the exact sampler's observations (the inner loop of every lattice
 // episode), building the law's tables, one far row on its own, and the brute-force plume.
-#include <benchmark/benchmark.h>
-
 #include <vector>
+
+#include <benchmark/benchmark.h>
 
 #include "plume/brute_force_plume.hpp"
 #include "plume/exact_sampler.hpp"
@@ -37,7 +37,8 @@ void BM_ExactSamplerObserve(benchmark::State& state) {
   // `hits` feeds a counter, which keeps the loop alive. (DoNotOptimize on a non-const lvalue
   // that is read afterwards miscompiles with benchmark 1.7's "+m,r" constraint and g++ 12 -O3.)
   state.SetItemsProcessed(state.iterations());
-  state.counters["hit_rate"] = benchmark::Counter(static_cast<double>(hits), benchmark::Counter::kAvgIterations);
+  state.counters["hit_rate"] =
+      benchmark::Counter(static_cast<double>(hits), benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_ExactSamplerObserve)->Arg(100)->Arg(1000);
 

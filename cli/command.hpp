@@ -20,5 +20,7 @@ void add_compare_command(CLI::App& app);
 void add_trajectory_command(CLI::App& app);
 void add_tune_command(CLI::App& app);
 void add_report_command(CLI::App& app);
+void add_scaling_command(CLI::App& app);
+void add_reproduce_command(CLI::App& app);
 
 }  // namespace olfsearch::cli

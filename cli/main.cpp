@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   olfsearch::cli::add_trajectory_command(app);
   olfsearch::cli::add_tune_command(app);
   olfsearch::cli::add_report_command(app);
+  olfsearch::cli::add_scaling_command(app);
+  olfsearch::cli::add_reproduce_command(app);
 
   try {
     app.parse(argc, argv);

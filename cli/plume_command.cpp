@@ -34,7 +34,8 @@ struct PlumeOptions {
   std::string stall = "0";
 };
 
-void write_snapshot(const plume::BruteForcePlume& plume, std::ofstream& out, const std::string& path) {
+void write_snapshot(const plume::BruteForcePlume& plume, std::ofstream& out,
+                    const std::string& path) {
   out << "x,y,dx\n";
   for (const plume::Patch& p : plume.patches()) {
     out << p.site.x << ',' << p.site.y << ',' << p.last_step.x << '\n';
@@ -51,7 +52,8 @@ void run_plume(const PlumeOptions& o, std::ostream& out) {
   params.decay = parse_real(o.decay, "--decay");
   params.p_stall = parse_real(o.stall, "--stall");
   params.validate();
-  if (params.p_stall >= 1.0) throw UsageError("--stall must be below 1: with 1 no patch ever leaves the source");
+  if (params.p_stall >= 1.0)
+    throw UsageError("--stall must be below 1: with 1 no patch ever leaves the source");
 
   // Opened first, so that an unwritable path is refused before the run, not after it.
   std::ofstream csv;
@@ -70,7 +72,8 @@ void run_plume(const PlumeOptions& o, std::ostream& out) {
   for (long t = 0; t < steps_count; ++t) {
     plume.step();
     for (const plume::Patch& p : plume.patches()) {
-      if (p.site.y == n && p.site.x >= -n && p.site.x <= n) ++counts[static_cast<std::size_t>(p.site.x + n)];
+      if (p.site.y == n && p.site.x >= -n && p.site.x <= n)
+        ++counts[static_cast<std::size_t>(p.site.x + n)];
     }
   }
   if (!o.csv.empty()) write_snapshot(plume, csv, o.csv);
@@ -87,12 +90,12 @@ void run_plume(const PlumeOptions& o, std::ostream& out) {
   out << "# brute-force plume, rows 0.." << n << ", wind pL,p0,pR = " << params.p_left << ','
       << params.p_stay << ',' << params.p_right << ", decay " << params.decay << ", stall "
       << params.p_stall << ", seed " << seed << '\n'
-      << "# profile at row y = " << n << " over " << steps_count << " steps after a warm-up of " << warm
-      << " steps; snapshot of " << plume.patches().size() << " patches"
+      << "# profile at row y = " << n << " over " << steps_count << " steps after a warm-up of "
+      << warm << " steps; snapshot of " << plume.patches().size() << " patches"
       << (o.csv.empty() ? std::string(" (not written: use --csv FILE)") : " written to " + o.csv)
       << '\n';
-  out << std::setw(6) << "x" << std::setw(10) << "count" << std::setw(13) << "empirical" << std::setw(12)
-      << "std.err";
+  out << std::setw(6) << "x" << std::setw(10) << "count" << std::setw(13) << "empirical"
+      << std::setw(12) << "std.err";
   if (exact_known) out << std::setw(14) << "exact P_y(x)" << std::setw(13) << "Eq. 1";
   out << '\n';
 
@@ -135,13 +138,15 @@ void run_plume(const PlumeOptions& o, std::ostream& out) {
   pooled_expected += steps - std::accumulate(exact.begin(), exact.end(), 0.0) * steps;
   pooled_observed += steps - static_cast<double>(in_row);
   if (pooled_expected > 0.0) {
-    chi2 += (pooled_observed - pooled_expected) * (pooled_observed - pooled_expected) / pooled_expected;
+    chi2 +=
+        (pooled_observed - pooled_expected) * (pooled_observed - pooled_expected) / pooled_expected;
     ++cells;
   }
   if (cells >= 2) {
     const boost::math::chi_squared law(cells - 1);
     out << "# chi-square of the counts against the exact law: " << chi2 << " on " << cells - 1
-        << " degrees of freedom, p-value " << boost::math::cdf(boost::math::complement(law, chi2)) << '\n';
+        << " degrees of freedom, p-value " << boost::math::cdf(boost::math::complement(law, chi2))
+        << '\n';
   }
 }
 
@@ -150,17 +155,25 @@ void run_plume(const PlumeOptions& o, std::ostream& out) {
 void add_plume_command(CLI::App& app) {
   auto options = std::make_shared<PlumeOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "plume", "Run the brute-force plume to stationarity: snapshot (--csv) and the profile at row N");
-  cmd->add_option("--rows", options->rows, "Rows 0..N downwind of the source (1..100000); the profile is at row N")
+      "plume",
+      "Run the brute-force plume to stationarity: snapshot (--csv) and the profile at row N");
+  cmd->add_option("--rows", options->rows,
+                  "Rows 0..N downwind of the source (1..100000); the profile is at row N")
       ->required();
-  cmd->add_option("--csv", options->csv,
-                  "Write the stationary snapshot: one line per patch, columns x,y,dx (dx = its last x step)");
-  cmd->add_option("--seed", options->seed, "Seed of the plume's random stream")->capture_default_str();
-  cmd->add_option("--steps", options->steps, "Time steps averaged for the profile at row N")->capture_default_str();
-  cmd->add_option("--wind", options->wind, "Probabilities of the x increments -1,0,+1 as pL,p0,pR (default 1/3 each)");
-  cmd->add_option("--decay", options->decay, "Probability that a patch disappears in a step")->capture_default_str();
-  cmd->add_option("--stall", options->stall,
-                  "Probability that a patch does not advance downwind in a step (y-velocity fluctuations)")
+  cmd->add_option(
+      "--csv", options->csv,
+      "Write the stationary snapshot: one line per patch, columns x,y,dx (dx = its last x step)");
+  cmd->add_option("--seed", options->seed, "Seed of the plume's random stream")
+      ->capture_default_str();
+  cmd->add_option("--steps", options->steps, "Time steps averaged for the profile at row N")
+      ->capture_default_str();
+  cmd->add_option("--wind", options->wind,
+                  "Probabilities of the x increments -1,0,+1 as pL,p0,pR (default 1/3 each)");
+  cmd->add_option("--decay", options->decay, "Probability that a patch disappears in a step")
+      ->capture_default_str();
+  cmd->add_option(
+         "--stall", options->stall,
+         "Probability that a patch does not advance downwind in a step (y-velocity fluctuations)")
       ->capture_default_str();
   cmd->callback([options] { run_plume(*options, std::cout); });
 }

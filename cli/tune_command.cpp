@@ -3,13 +3,10 @@
 // a summary with the fresh re-evaluation, the whole trace as JSON and CSV on request.
 // An infeasible cap is a result (exit status 0, "feasible": false); a search stopped by a
 // failing evaluation writes what it has, then fails with that message (status 2).
-#include <charconv>
-#include <cmath>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #include "cli/command.hpp"
@@ -29,22 +26,16 @@ struct TuneOptions {
   std::string max_evals = "50";
   std::string objective = "mean";
   std::string max_miss;  // empty: no cap
+  std::string cap_on = "estimate";
   std::string fresh_episodes = "0";
+  bool no_restarts = false;
   ScenarioOptions scenario;
   BatchOptions batch;
 };
 
-double parse_real(const std::string& text, const std::string& option, double lowest, double highest) {
-  double value = 0.0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value)) {
-    throw UsageError(option + " expects a number, got '" + text + "'");
-  }
-  if (value < lowest || value > highest) {
-    throw UsageError(option + " must lie in [" + std::to_string(lowest) + ", " + std::to_string(highest) +
-                     "], got " + text);
-  }
+double parse_probability(const std::string& text, const std::string& option) {
+  const double value = parse_real(text, option);
+  if (value < 0.0 || value > 1.0) throw UsageError(option + " must lie in [0, 1], got " + text);
   return value;
 }
 
@@ -54,9 +45,11 @@ eval::TunerOptions tuner_options(const TuneOptions& o) {
   t.algorithm = eval::parse_tune_algorithm(o.algorithm);
   t.statistic = eval::parse_tune_statistic(o.objective);
   t.max_evaluations = static_cast<int>(parse_integer(o.max_evals, "--max-evals", 1, 1'000'000));
-  t.max_miss = o.max_miss.empty() ? 1.0 : parse_real(o.max_miss, "--max-miss", 0.0, 1.0);
+  t.max_miss = o.max_miss.empty() ? 1.0 : parse_probability(o.max_miss, "--max-miss");
+  t.cap_on = eval::parse_cap_on(o.cap_on);
   t.episodes = o.batch.episode_count();
   t.fresh_episodes = parse_unsigned(o.fresh_episodes, "--fresh-episodes", 0);
+  t.restarts = !o.no_restarts;
   const eval::EvaluatorOptions evaluator = o.batch.evaluator_options("evaluation");
   t.seed = evaluator.seed;
   t.threads = evaluator.threads;
@@ -113,11 +106,18 @@ void add_tune_command(CLI::App& app) {
                       "Search-time statistic over found episodes to minimise: mean, median or p90")
       ->capture_default_str();
   command->add_option("--max-miss", options->max_miss, "Cap on the miss rate, in [0, 1] (default: no cap)");
+  command->add_option("--cap-on", options->cap_on,
+                      "What the cap applies to: estimate (the episodes' miss rate) or upper95 (its upper 95% bound)")
+      ->capture_default_str();
   command->add_option("--fresh-episodes", options->fresh_episodes,
                       "Episodes of the fresh re-evaluation of the best point (0: as --episodes)")
       ->capture_default_str();
+  command->add_flag("--no-restarts", options->no_restarts,
+                    "Stop when the algorithm first converges, instead of restarting it from the best point");
   add_scenario_options(*command, options->scenario);
   add_batch_options(*command, options->batch);
+  command->get_option("--json")->description("Write the tuning report (best point, fresh re-evaluation, trace) to FILE");
+  command->get_option("--csv")->description("Write one CSV row per evaluation of the search (the trace) to FILE");
   command->callback([options] { run_tune(*options); });
 }
 

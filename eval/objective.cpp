@@ -83,12 +83,28 @@ double ranked_statistic(const ObjectiveEstimate& estimate, long max_steps) {
   return std::isfinite(estimate.statistic) ? estimate.statistic : static_cast<double>(max_steps);
 }
 
-double penalised_objective(const ObjectiveEstimate& estimate, long max_steps, double max_miss) {
+std::string_view to_string(CapOn c) { return c == CapOn::estimate ? "estimate" : "upper95"; }
+
+CapOn parse_cap_on(std::string_view name) {
+  if (name == "estimate") return CapOn::estimate;
+  if (name == "upper95") return CapOn::upper95;
+  throw std::invalid_argument("unknown miss-rate cap basis '" + std::string(name) + "' (known: estimate, upper95)");
+}
+
+double MissCap::rate(const ObjectiveEstimate& estimate) const {
+  return on == CapOn::estimate ? estimate.miss_rate : estimate.miss_rate_ci.hi;
+}
+
+void MissCap::validate() const {
   if (!(max_miss >= 0.0 && max_miss <= 1.0)) {
     throw std::invalid_argument("the miss-rate cap lies in [0, 1], got " + std::to_string(max_miss));
   }
-  if (estimate.miss_rate <= max_miss) return ranked_statistic(estimate, max_steps);
-  return static_cast<double>(max_steps) * (1.0 + (estimate.miss_rate - max_miss));
+}
+
+double penalised_objective(const ObjectiveEstimate& estimate, long max_steps, const MissCap& cap) {
+  cap.validate();
+  if (cap.met(estimate)) return ranked_statistic(estimate, max_steps);
+  return static_cast<double>(max_steps) * (1.0 + (cap.rate(estimate) - cap.max_miss));
 }
 
 }  // namespace olfsearch::eval

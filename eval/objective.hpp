@@ -9,11 +9,15 @@
 // undefined, and the tuner uses max_steps instead: no found time can exceed it, so such a
 // point ranks behind every point that found something.
 //
-// The cap, for the algorithms that take no constraint, is Deb's feasibility rule (K. Deb,
-// Comput. Methods Appl. Mech. Engrg. 186, 2000) written as one penalised value:
+// The cap applies to the miss rate of the evaluation's episodes (CapOn::estimate), or to
+// the upper end of its 95% Clopper-Pearson interval (CapOn::upper95, a one-sided 97.5%
+// bound): the estimate lets the search sit on the cap by the luck of its episodes, the
+// bound keeps a margin that sampling noise is unlikely to cross. Below, `miss` is the one
+// chosen. For the algorithms that take no constraint the cap is Deb's feasibility rule
+// (K. Deb, Comput. Methods Appl. Mech. Engrg. 186, 2000) written as one penalised value:
 //
-//   penalised = statistic                          if miss_rate <= max_miss,
-//             = max_steps * (1 + miss_rate - max_miss)   otherwise.
+//   penalised = statistic                          if miss <= max_miss,
+//             = max_steps * (1 + miss - max_miss)  otherwise.
 //
 // No found time exceeds max_steps, so every point that meets the cap ranks before every
 // point that does not, and among those the value falls with the excess miss rate, which
@@ -55,9 +59,26 @@ struct ObjectiveEstimate {
 ObjectiveEstimate estimate_objective(std::span<const EpisodeRecord> records, TuneStatistic statistic,
                                      double confidence = 0.95);
 
+enum class CapOn { estimate, upper95 };
+
+std::string_view to_string(CapOn c);
+// "estimate" or "upper95"; throws std::invalid_argument listing them for another name.
+CapOn parse_cap_on(std::string_view name);
+
+struct MissCap {
+  double max_miss = 1.0;  // 1: no cap
+  CapOn on = CapOn::estimate;
+
+  // The miss rate the cap applies to.
+  double rate(const ObjectiveEstimate& estimate) const;
+  bool met(const ObjectiveEstimate& estimate) const { return rate(estimate) <= max_miss; }
+  // Throws std::invalid_argument for a max_miss outside [0, 1].
+  void validate() const;
+};
+
 // The statistic with the fallback for a point that found nothing: max_steps.
 double ranked_statistic(const ObjectiveEstimate& estimate, long max_steps);
-// The penalised value above. Throws std::invalid_argument for a max_miss outside [0, 1].
-double penalised_objective(const ObjectiveEstimate& estimate, long max_steps, double max_miss);
+// The penalised value above. Throws std::invalid_argument as MissCap::validate.
+double penalised_objective(const ObjectiveEstimate& estimate, long max_steps, const MissCap& cap);
 
 }  // namespace olfsearch::eval

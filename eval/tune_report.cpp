@@ -19,7 +19,7 @@ nlohmann::json named_values(const std::vector<ParameterRange>& ranges, const std
   return out;
 }
 
-nlohmann::json estimate_json(const ObjectiveEstimate& e, std::uint64_t seed, double max_miss) {
+nlohmann::json estimate_json(const ObjectiveEstimate& e, std::uint64_t seed, const MissCap& cap) {
   return {{"seed", seed},
           {"episodes", e.episodes},
           {"found", e.found},
@@ -27,7 +27,7 @@ nlohmann::json estimate_json(const ObjectiveEstimate& e, std::uint64_t seed, dou
           {"objective_ci95", interval(e.statistic_ci)},
           {"miss_rate", e.miss_rate},
           {"miss_rate_ci95", interval(e.miss_rate_ci)},
-          {"feasible", e.miss_rate <= max_miss}};
+          {"feasible", cap.met(e)}};
 }
 
 std::string format(const char* pattern, double v) {
@@ -96,14 +96,24 @@ nlohmann::json to_json(const TuneResult& result) {
                      {"wall_seconds", p.wall_seconds}});
   }
 
+  nlohmann::json runs = nlohmann::json::array();
+  for (const TuneRun& run : result.runs) {
+    runs.push_back({{"start", named_values(o.ranges, run.start)},
+                    {"initial_step", run.initial_step},
+                    {"nlopt_result", run.nlopt_result},
+                    {"stop_reason", run.stop_reason},
+                    {"evaluations", run.evaluations},
+                    {"nlopt_evaluations", run.nlopt_evaluations}});
+  }
+
   nlohmann::json best = nullptr;
   if (const TunePoint* p = result.best_point()) {
     best = {{"evaluation", p->evaluation},
             {"params", named_values(o.ranges, p->values)},
             {"policy_spec", result.best_spec},
-            {"in_search", estimate_json(p->estimate, o.seed, o.max_miss)},
+            {"in_search", estimate_json(p->estimate, o.seed, o.cap())},
             {"fresh", result.fresh_estimate
-                          ? estimate_json(*result.fresh_estimate, result.fresh_seed, o.max_miss)
+                          ? estimate_json(*result.fresh_estimate, result.fresh_seed, o.cap())
                           : nlohmann::json()}};
   }
 
@@ -118,6 +128,7 @@ nlohmann::json to_json(const TuneResult& result) {
       {"objective", to_string(o.statistic)},
       {"objective_over", "found episodes"},
       {"max_miss", o.has_cap() ? nlohmann::json(o.max_miss) : nlohmann::json()},
+      {"cap_on", to_string(o.cap_on)},
       {"constraint", result.constraint},
       {"episodes", o.episodes},
       {"seed", o.seed},
@@ -126,6 +137,9 @@ nlohmann::json to_json(const TuneResult& result) {
       {"max_evals", o.max_evaluations},
       {"x_tolerance", o.x_tolerance},
       {"initial_step", o.initial_step},
+      {"restarts", o.restarts},
+      {"runs", runs},
+      {"ended", result.ended},
       {"stop_reason", result.stop_reason},
       {"nlopt_result", result.nlopt_result},
       {"nlopt_evaluations", result.nlopt_evaluations},
@@ -166,15 +180,18 @@ void print_trace_row(std::ostream& out, const TunerOptions& options, const TuneP
 
 void print_tune_summary(std::ostream& out, const TuneResult& result) {
   const TunerOptions& o = result.options;
-  out << "\n" << to_string(o.algorithm) << " (" << nlopt_name(o.algorithm) << "): " << result.trace.size()
-      << " evaluations, stopped: " << result.stop_reason << "\n";
+  out << "\n" << to_string(o.algorithm) << " (" << nlopt_name(o.algorithm) << "): " << result.trace.size() << " of "
+      << o.max_evaluations << " evaluations in " << result.runs.size() << (result.runs.size() == 1 ? " run" : " runs")
+      << "; ended: " << result.ended << " (NLopt's last stop: " << result.stop_reason << ")\n";
   out << "objective: " << to_string(o.statistic) << " search time over found episodes";
+  const std::string capped = o.cap_on == CapOn::estimate ? "miss rate" : "upper 95% bound of the miss rate";
   if (!o.has_cap()) {
     out << ", no miss-rate cap\n";
   } else if (result.constraint == "constraint") {
-    out << "; miss rate <= " << o.max_miss << " as an NLopt inequality constraint\n";
+    out << "; " << capped << " <= " << o.max_miss << " as an NLopt inequality constraint\n";
   } else {
-    out << "; miss rate <= " << o.max_miss << " by the feasibility rule (over the cap: max_steps * (1 + excess))\n";
+    out << "; " << capped << " <= " << o.max_miss
+        << " by the feasibility rule (over the cap: max_steps * (1 + excess))\n";
   }
   if (result.failed()) out << "the search stopped on an error: " << result.error << "\n";
 
@@ -184,8 +201,8 @@ void print_tune_summary(std::ostream& out, const TuneResult& result) {
     return;
   }
   if (o.has_cap() && !result.feasible) {
-    out << "INFEASIBLE: no evaluated point met the miss-rate cap of " << o.max_miss
-        << "; the point below has the least miss rate, "
+    out << "INFEASIBLE: no evaluated point met the miss-rate cap of " << o.max_miss << " (on the "
+        << to_string(o.cap_on) << "); the point below comes closest, miss rate "
         << format("%.4f", best->estimate.miss_rate) << "\n";
   }
   out << "best (evaluation " << best->evaluation << "): " << result.best_spec << "\n";
@@ -203,9 +220,9 @@ void print_tune_summary(std::ostream& out, const TuneResult& result) {
       out << "  note: the fresh and in-search intervals do not overlap: the optimum may be fitted to the "
              "search's episodes\n";
     }
-    if (o.has_cap() && f.miss_rate > o.max_miss) {
-      out << "  note: on fresh episodes the miss rate " << format("%.4f", f.miss_rate) << " exceeds the cap "
-          << o.max_miss << "\n";
+    if (o.has_cap() && !o.cap().met(f)) {
+      out << "  note: on fresh episodes the " << capped << " " << format("%.4f", o.cap().rate(f))
+          << " exceeds the cap " << o.max_miss << "\n";
     }
   }
 }

@@ -120,6 +120,9 @@ class Search {
       : scenario_(scenario), policy_(policy), options_(options), result_(result) {}
 
   void attach(nlopt::opt& opt) { opt_ = &opt; }
+  // The start's scaled coordinates, evaluated at result.initial exactly (the policy's
+  // current values, which the scaling may not give back to the last bit).
+  void set_initial(std::vector<double> u) { initial_unit_ = std::move(u); }
 
   double objective(const std::vector<double>& u) {
     const TunePoint* p = guarded(u);
@@ -128,7 +131,7 @@ class Search {
 
   double constraint(const std::vector<double>& u) {
     const TunePoint* p = guarded(u);
-    return p ? p->estimate.miss_rate - options_.max_miss : 0.0;
+    return p ? options_.cap().rate(p->estimate) - options_.max_miss : 0.0;
   }
 
   const std::string& failure() const { return failure_; }
@@ -157,7 +160,7 @@ class Search {
 
     TunePoint p;
     p.evaluation = result_.trace.size() + 1;
-    for (std::size_t i = 0; i < options_.ranges.size(); ++i) p.values.push_back(from_unit(options_.ranges[i], u[i]));
+    p.values = u == initial_unit_ ? result_.initial : unit_values(options_.ranges, u);
     const std::unique_ptr<policies::Policy> candidate = policy_.clone();
     for (std::size_t i = 0; i < options_.ranges.size(); ++i) candidate->set(options_.ranges[i].name, p.values[i]);
 
@@ -177,10 +180,10 @@ class Search {
     }
     p.wall_seconds = evaluation.wall_seconds;
     p.estimate = estimate_objective(evaluation.records, options_.statistic);
-    p.penalised = penalised_objective(p.estimate, scenario_.max_steps, options_.max_miss);
+    p.penalised = penalised_objective(p.estimate, scenario_.max_steps, options_.cap());
     p.objective = result_.constraint == "constraint" ? ranked_statistic(p.estimate, scenario_.max_steps)
                                                      : p.penalised;
-    p.feasible = p.estimate.miss_rate <= options_.max_miss;
+    p.feasible = options_.cap().met(p.estimate);
 
     result_.trace.push_back(std::move(p));
     const std::size_t index = result_.trace.size() - 1;
@@ -202,6 +205,7 @@ class Search {
   std::map<std::vector<double>, std::size_t> seen_;
   std::optional<Evaluation> best_evaluation_;
   std::vector<double> best_unit_;
+  std::vector<double> initial_unit_;
   std::string failure_;
 };
 
@@ -362,13 +366,15 @@ TuneResult tune(const Scenario& scenario, const policies::Policy& policy, const 
   for (std::size_t i = 0; i < n; ++i) {
     const ParameterRange& r = options.ranges[i];
     const double current = policy.get(r.name);
-    u[i] = current >= r.lower && current <= r.upper ? to_unit(r, current) : 0.5;
-    result.initial.push_back(from_unit(r, u[i]));
+    const bool inside = current >= r.lower && current <= r.upper;
+    u[i] = inside ? to_unit(r, current) : 0.5;
+    result.initial.push_back(inside ? current : from_unit(r, u[i]));
   }
 
   nlopt::opt opt(info(options.algorithm).nlopt, static_cast<unsigned>(n));
   Search search(scenario, policy, options, result);
   search.attach(opt);
+  search.set_initial(u);
   opt.set_lower_bounds(std::vector<double>(n, 0.0));
   opt.set_upper_bounds(std::vector<double>(n, 1.0));
   opt.set_min_objective(objective_thunk, &search);
@@ -425,6 +431,7 @@ TuneResult tune(const Scenario& scenario, const policies::Policy& policy, const 
     }
     u = search.best_unit();
   }
+  result.ended = result.failed() ? "error" : !budget_left() ? "budget" : "converged";
 
   if (std::optional<Evaluation> best = search.take_best_evaluation(); best && result.best) {
     const TunePoint& point = result.trace[*result.best];

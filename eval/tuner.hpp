@@ -11,7 +11,7 @@
 // fresh_seed(seed), never used by the search) and reported beside the in-search value.
 //
 // The cap. COBYLA, the only one of these algorithms that takes constraints, gets it as an
-// NLopt inequality constraint, miss_rate - max_miss <= 0, and minimises the plain
+// NLopt inequality constraint, miss - max_miss <= 0, and minimises the plain
 // statistic; the others minimise the penalised statistic of eval/objective.hpp (Deb's
 // feasibility rule). Either way the reported best is chosen from the trace by that rule:
 // the feasible point (miss rate <= max_miss) with the least statistic; when no point is
@@ -21,6 +21,15 @@
 // for a range marked log), so that one tolerance and one initial step suit every
 // parameter. It starts from the policy's current value of each parameter when it lies in
 // the range, else from the range's middle (its geometric middle on a log scale).
+//
+// Restarts. A local search stops early on this objective more often than on a smooth
+// one: a Nelder-Mead simplex whose best vertex sits on a bound reflects onto its own
+// centroid and declares convergence, and common random numbers make the objective a
+// fine staircase whose treads look flat to a small simplex or trust region. So a run
+// that converged (by its own tolerances) while evaluations remain is restarted from the
+// best point so far with half the previous initial step, until the step falls below
+// x_tolerance; max_evaluations bounds the evaluations of all runs together. Every run is
+// in the result; the stopping reason is the last run's.
 //
 // Integer parameters are refused: a derivative-free local search over a rounded
 // parameter sees a staircase, and stalls on its treads. Fix them in the policy spec
@@ -83,6 +92,7 @@ struct TunerOptions {
   TuneStatistic statistic = TuneStatistic::mean;
   int max_evaluations = 50;           // NLopt's maxeval
   double max_miss = 1.0;              // the cap on the miss rate; 1 = no cap
+  CapOn cap_on = CapOn::estimate;     // which miss rate the cap applies to (objective.hpp)
   std::uint64_t episodes = 1000;      // per evaluation, always episodes 0 .. episodes - 1
   std::uint64_t fresh_episodes = 0;   // of the re-evaluation; 0 = episodes
   std::uint64_t seed = 1;             // the run seed of every evaluation of the search
@@ -103,6 +113,7 @@ struct TunerOptions {
 
   std::uint64_t resolved_fresh_episodes() const { return fresh_episodes != 0 ? fresh_episodes : episodes; }
   bool has_cap() const { return max_miss < 1.0; }
+  MissCap cap() const { return {max_miss, cap_on}; }
   // Throws std::invalid_argument naming what is wrong with the options alone.
   void validate() const;
   // And against the policy: every range names a declared, non-integer parameter, once,
@@ -117,7 +128,7 @@ struct TunePoint {
   ObjectiveEstimate estimate;
   double objective = 0.0;      // the value handed to NLopt (penalised unless COBYLA)
   double penalised = 0.0;      // the penalised statistic (for ranking, whatever the algorithm)
-  bool feasible = true;        // miss_rate <= max_miss
+  bool feasible = true;        // the cap is met (MissCap::met)
   double wall_seconds = 0.0;
 };
 
@@ -146,6 +157,10 @@ struct TuneResult {
   // (e.g. "maxeval_reached", "xtol_reached", "roundoff_limited", "forced_stop"), NLopt's
   // own optimum and value; and the calls NLopt counted over all runs.
   std::vector<TuneRun> runs;
+  // Why the search as a whole ended: "budget" (max_evaluations spent), "converged" (the
+  // last run met NLopt's tolerances and no restart was left: restarts off, or the next
+  // step below x_tolerance) or "error".
+  std::string ended;
   int nlopt_result = 0;
   std::string stop_reason;
   std::vector<double> nlopt_optimum;

@@ -111,11 +111,37 @@ double scale_and_sum(double* w, double c, Eigen::Index n) {
 
 // Rows are short streams (a few KB) starting at scattered addresses, and the hardware
 // prefetcher needs a few misses to lock on to each one. Asking for the first kilobyte of
-// the next row while this one streams hides most of that latency.
+// the next row while this one streams hides most of that latency. Posteriors that stay in
+// the L2 cache (below about a megabyte of weights) have no such latency to hide.
+constexpr Eigen::Index kPrefetchAbove = (1 << 20) / sizeof(double);
+
 void prefetch_start(const double* p, Eigen::Index n) {
   constexpr Eigen::Index kLine = 64 / sizeof(double);
   const Eigen::Index end = std::min<Eigen::Index>(n, 16 * kLine);
   for (Eigen::Index i = 0; i < end; i += kLine) __builtin_prefetch(p + i);
+}
+
+// Prefetches the start of row r's live weights and of its table runs for `outcome`
+// (for every outcome when it is -1).
+void prefetch_row(const Posterior& post, std::size_t r, plume::Site searcher, int outcome) {
+  if (r >= post.segments().size()) return;
+  const Posterior::Segment seg = post.segments()[r];
+  if (seg.hi < seg.lo) return;
+  const SiteBox& box = post.box();
+  const auto rows = static_cast<std::size_t>(box.rows());
+  const RowPlan p =
+      plan_row(box, post.likelihood().box(), searcher, box.lo.y + static_cast<int>(r % rows),
+               box.lo.z + static_cast<int>(r / rows));
+  prefetch_start(post.weights().data() + static_cast<Eigen::Index>(r) * box.width() + seg.lo,
+                 seg.hi - seg.lo + 1);
+  const int a = std::max(seg.lo, p.table_lo);
+  const int b = std::min(seg.hi, p.table_hi);
+  if (!p.has_table || a > b) return;
+  const int first = outcome < 0 ? 0 : outcome;
+  const int last = outcome < 0 ? post.likelihood().outcome_count() - 1 : outcome;
+  for (int k = first; k <= last; ++k) {
+    prefetch_start(post.likelihood().row(k, p.ey, p.ez) + a + p.shift, b - a + 1);
+  }
 }
 
 std::string describe(const SiteBox& box) {
@@ -260,6 +286,7 @@ void Posterior::update(plume::Site searcher, plume::Observation o) {
   }
   const double outside = likelihood_->outside(k);
   const double log_outside = likelihood_->log_outside(k);
+  const bool prefetch = weights_.size() > kPrefetchAbove;
   const int rows = box_.rows();
   for (std::size_t r = 0; r < segments_.size(); ++r) {
     Segment& seg = segments_[r];
@@ -277,17 +304,7 @@ void Posterior::update(plume::Site searcher, plume::Observation o) {
     }
     if (!p.has_table && outside == 1.0 && r != hole_row) continue;  // a row left as it is
     const double* t = p.has_table ? likelihood_->row(k, p.ey, p.ez) : nullptr;
-    if (r + 1 < segments_.size() && segments_[r + 1].lo <= segments_[r + 1].hi) {
-      const Segment next = segments_[r + 1];
-      const RowPlan np =
-          plan_row(box_, likelihood_->box(), searcher, y + 1 - (y + 1 > box_.hi.y ? rows : 0),
-                   z + (y + 1 > box_.hi.y ? 1 : 0));
-      prefetch_start(w + box_.width() + next.lo, next.hi - next.lo + 1);
-      const int a = std::max(next.lo, np.table_lo);
-      const int b = std::min(next.hi, np.table_hi);
-      if (np.has_table && a <= b)
-        prefetch_start(likelihood_->row(k, np.ey, np.ez) + a + np.shift, b - a + 1);
-    }
+    if (prefetch) prefetch_row(*this, r + 1, searcher, k);
     // With the logs tracked, log w gains log L (0 where L = 0, leaving it finite).
     const double* log_t =
         log_tracked_ && p.has_table ? likelihood_->log_row(k, p.ey, p.ez) : nullptr;
@@ -345,6 +362,7 @@ Predictive Posterior::predictive(plume::Site searcher) const {
   std::vector<double> acc(static_cast<std::size_t>(outcomes), 0.0);
   std::vector<const double*> t(static_cast<std::size_t>(outcomes), nullptr);
   const std::size_t hole_row = box_.contains(searcher) ? row_index(searcher.y, searcher.z) : kNoRow;
+  const bool prefetch = weights_.size() > kPrefetchAbove;
   const int rows = box_.rows();
   for (std::size_t r = 0; r < segments_.size(); ++r) {
     const Segment seg = segments_[r];
@@ -357,6 +375,7 @@ Predictive Posterior::predictive(plume::Site searcher) const {
         t[static_cast<std::size_t>(k)] = likelihood_->row(k, p.ey, p.ez);
     }
     const double* w = weights_.data() + static_cast<Eigen::Index>(r) * box_.width();
+    if (prefetch) prefetch_row(*this, r + 1, searcher, -1);
     Pieces pieces;
     const int n = split_row(seg.lo, seg.hi, p, r == hole_row ? searcher.x - box_.lo.x : -1, pieces);
     for (int j = 0; j < n; ++j) {

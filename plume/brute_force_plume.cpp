@@ -11,11 +11,13 @@ namespace {
 const PlumeParams& checked(const PlumeParams& params, int max_row) {
   params.validate();
   if (params.p_stall >= 1.0) {
-    throw std::invalid_argument("the brute-force plume needs p_stall < 1: with p_stall = 1 no patch "
-                                "ever leaves the source");
+    throw std::invalid_argument(
+        "the brute-force plume needs p_stall < 1: with p_stall = 1 no patch "
+        "ever leaves the source");
   }
   if (max_row < 0) {
-    throw std::invalid_argument("the brute-force plume needs max_row >= 0, got " + std::to_string(max_row));
+    throw std::invalid_argument("the brute-force plume needs max_row >= 0, got " +
+                                std::to_string(max_row));
   }
   return params;
 }

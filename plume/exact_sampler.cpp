@@ -23,8 +23,10 @@ const PlumeParams& checked(const PlumeParams& params, int max_row) {
     throw std::invalid_argument(os.str());
   }
   if (max_row < 1) {
-    throw std::invalid_argument("the exact sampler needs max_row >= 1 (the farthest row downwind "
-                                "of the source it can serve), got " + std::to_string(max_row));
+    throw std::invalid_argument(
+        "the exact sampler needs max_row >= 1 (the farthest row downwind "
+        "of the source it can serve), got " +
+        std::to_string(max_row));
   }
   return params;
 }

@@ -76,10 +76,12 @@ Support step(const Support& a, const PlumeParams& p) {
 
 }  // namespace
 
-LatticeLaw::LatticeLaw(const PlumeParams& params, int max_row) : params_(params), max_row_(max_row) {
+LatticeLaw::LatticeLaw(const PlumeParams& params, int max_row)
+    : params_(params), max_row_(max_row) {
   params_.validate();
   if (max_row < 0) {
-    throw std::invalid_argument("the lattice law needs max_row >= 0, got " + std::to_string(max_row));
+    throw std::invalid_argument("the lattice law needs max_row >= 0, got " +
+                                std::to_string(max_row));
   }
   const auto rows = static_cast<std::size_t>(max_row) + 1;
   values_.assign(rows * rows, 0.0);
@@ -108,8 +110,8 @@ LatticeLaw::LatticeLaw(const PlumeParams& params, int max_row) : params_(params)
 double LatticeLaw::operator()(int y, int x) const {
   if (y < 0) return 0.0;
   if (y > max_row_) {
-    throw std::out_of_range("lattice law row " + std::to_string(y) + " beyond the tabulated rows 0.." +
-                            std::to_string(max_row_));
+    throw std::out_of_range("lattice law row " + std::to_string(y) +
+                            " beyond the tabulated rows 0.." + std::to_string(max_row_));
   }
   if (x < -y || x > y) return 0.0;
   const auto yy = static_cast<std::size_t>(y);
@@ -118,8 +120,8 @@ double LatticeLaw::operator()(int y, int x) const {
 
 std::span<const double> LatticeLaw::row(int y) const {
   if (y < 0 || y > max_row_) {
-    throw std::out_of_range("lattice law row " + std::to_string(y) + " outside the tabulated rows 0.." +
-                            std::to_string(max_row_));
+    throw std::out_of_range("lattice law row " + std::to_string(y) +
+                            " outside the tabulated rows 0.." + std::to_string(max_row_));
   }
   const auto yy = static_cast<std::size_t>(y);
   return std::span<const double>(values_).subspan(yy * yy, 2 * yy + 1);
@@ -127,7 +129,8 @@ std::span<const double> LatticeLaw::row(int y) const {
 
 std::vector<double> LatticeLaw::compute_row(const PlumeParams& params, int y) {
   params.validate();
-  if (y < 0) throw std::invalid_argument("a lattice law row needs y >= 0, got " + std::to_string(y));
+  if (y < 0)
+    throw std::invalid_argument("a lattice law row needs y >= 0, got " + std::to_string(y));
   // P_y = (one step's law)^y, by squaring from the top bit down: each bit squares the
   // current power and a set bit adds one step. Entries below DBL_MIN are dropped after
   // every product, so a row never grows wider than the few hundred standard deviations

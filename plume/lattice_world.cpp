@@ -11,7 +11,8 @@ namespace {
 Site checked_start(const PlumeParams& params, Site start, int max_row) {
   params.validate();
   if (start.z != 0) {
-    throw std::invalid_argument("the lattice is the plane z = 0, got a start at " + to_string(start));
+    throw std::invalid_argument("the lattice is the plane z = 0, got a start at " +
+                                to_string(start));
   }
   if (start.y < 1) {
     throw std::invalid_argument("the start must be downwind of the source (y0 >= 1), got " +
@@ -33,11 +34,12 @@ LatticeWorld::LatticeWorld(const PlumeParams& params, Site start, int max_row)
     const bool decayed = sampler_.law()(start_.y, start_.x) > 0.0;
     throw std::invalid_argument(
         "no patch can reach " + to_string(start_) + ", so a first contact there is impossible: " +
-        (decayed ? std::string("every patch decays before it gets that far downwind")
-                 : "with increments -1, 0, +1 of probabilities " + std::to_string(params.p_left) +
-                       ", " + std::to_string(params.p_stay) + ", " + std::to_string(params.p_right) +
-                       " a patch of row " + std::to_string(start_.y) + " never stands at x = " +
-                       std::to_string(start_.x)));
+        (decayed
+             ? std::string("every patch decays before it gets that far downwind")
+             : "with increments -1, 0, +1 of probabilities " + std::to_string(params.p_left) +
+                   ", " + std::to_string(params.p_stay) + ", " + std::to_string(params.p_right) +
+                   " a patch of row " + std::to_string(start_.y) +
+                   " never stands at x = " + std::to_string(start_.x)));
   }
 }
 
@@ -45,8 +47,10 @@ std::span<const Move> LatticeWorld::moves() const { return lattice_moves(); }
 
 Site LatticeWorld::apply(Site from, Move m) const {
   if (!is_lattice_move(m)) {
-    throw std::invalid_argument("the lattice searcher moves at most one site in x and never downwind, "
-                                "got the move " + to_string(m));
+    throw std::invalid_argument(
+        "the lattice searcher moves at most one site in x and never downwind, "
+        "got the move " +
+        to_string(m));
   }
   return from + m;
 }

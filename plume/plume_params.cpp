@@ -60,12 +60,14 @@ PlumeParams parse_wind(const std::string& text) {
   std::string::size_type start = 0;
   while (true) {
     const auto comma = text.find(',', start);
-    fields.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    fields.push_back(
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
   if (fields.size() != 3) {
-    throw std::invalid_argument("malformed wind '" + text + "': expected three probabilities pL,p0,pR, got " +
+    throw std::invalid_argument("malformed wind '" + text +
+                                "': expected three probabilities pL,p0,pR, got " +
                                 std::to_string(fields.size()) + " field(s)");
   }
   PlumeParams params;

@@ -16,5 +16,7 @@ olfsearch_module(policies
     most_likely.cpp
     thompson.cpp
     random_walk.cpp
+    distance_look.cpp
+    space_aware_infotaxis.cpp
   DEPENDS
     olfsearch::inference)

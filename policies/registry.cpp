@@ -14,6 +14,7 @@
 #include "policies/passive.hpp"
 #include "policies/pruned.hpp"
 #include "policies/random_walk.hpp"
+#include "policies/space_aware_infotaxis.hpp"
 #include "policies/thompson.hpp"
 #include "policies/voting.hpp"
 
@@ -26,6 +27,7 @@ Registry builtin_registry() {
   registry.add<ConePolicy>();
   registry.add<PrunedPolicy>();
   registry.add<InfotaxisPolicy>();
+  registry.add<SpaceAwareInfotaxisPolicy>();
   registry.add<GreedyPolicy>();
   registry.add<MeanDistancePolicy>();
   registry.add<VotingPolicy>();

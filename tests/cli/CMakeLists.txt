@@ -10,6 +10,7 @@ endfunction()
 
 olfsearch_cli_test(cli_recording_errors_test SOURCES recording_errors_test.cpp DEPENDS SQLite::SQLite3)
 olfsearch_cli_test(cli_resume_test SOURCES resume_test.cpp LABELS slow)
+olfsearch_cli_test(cli_scaling_test SOURCES scaling_test.cpp)
 # mpirun -n 2 on this machine (as root too: the test sets OpenMPI's run-as-root variables).
 if(OLFSEARCH_USE_MPI AND MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
   olfsearch_cli_test(cli_distributed_test SOURCES distributed_test.cpp LABELS slow)
@@ -23,3 +24,5 @@ if(Python3_Interpreter_FOUND)
                    $<TARGET_FILE:olfsearch> ${PROJECT_SOURCE_DIR}/docs/plots)
   set_tests_properties(cli_store_loader_test PROPERTIES LABELS unit)
 endif()
+# Bad input gets status 2 and one line; evaluate, compare, trajectory and policies work.
+olfsearch_cli_test(cli_test SOURCES cli_test.cpp)

@@ -201,6 +201,7 @@ TEST_P(EveryAlgorithm, StopsAtTheMissRateCap) {
   // edge, with x tolerance 1e-3, can be asked for.
   const double boundary = largest_feasible_q(o.seed, o.episodes, o.max_miss);
   EXPECT_LT(r.best_point()->values[0], boundary);
+  EXPECT_LE(r.trace.size(), 60U);
   EXPECT_NEAR(r.best_point()->values[0], boundary, 0.02) << "stop: " << r.stop_reason;
   if (::testing::Test::HasFailure()) {
     std::ostringstream t;
@@ -211,6 +212,54 @@ TEST_P(EveryAlgorithm, StopsAtTheMissRateCap) {
 
 INSTANTIATE_TEST_SUITE_P(Tuner, EveryAlgorithm, ::testing::ValuesIn(kAllAlgorithms),
                          [](const auto& info) { return std::string(to_string(info.param)); });
+
+TEST(Tuner, HoldsTheCapOnTheUpperBoundWhenAskedTo) {
+  GiveUpOrWalk policy;
+  for (const TuneAlgorithm a : {TuneAlgorithm::sbplx, TuneAlgorithm::cobyla}) {
+    TunerOptions o = options_for({{"q", 0.0, 1.0}}, a);
+    o.episodes = 400;
+    o.max_evaluations = 60;
+    o.max_miss = 0.2;
+    o.cap_on = CapOn::upper95;
+    const TuneResult r = tune(axis_scenario(), policy, o);
+    ASSERT_TRUE(r.best.has_value());
+    EXPECT_TRUE(r.feasible) << to_string(a);
+    EXPECT_LE(r.best_point()->estimate.miss_rate_ci.hi, 0.2) << to_string(a);
+    // The bound keeps a margin: at N = 400 an estimate of 0.2 has an upper bound near 0.24.
+    EXPECT_LT(r.best_point()->estimate.miss_rate, 0.18) << to_string(a);
+    EXPECT_EQ(to_json(r).at("cap_on"), "upper95");
+  }
+}
+
+TEST(Tuner, RestartsARunThatConvergedWhileEvaluationsRemain) {
+  // Nelder-Mead from q = 0.5 expands onto the bound q = 0, where its reflection lands on
+  // its own centroid: NLopt declares xtol_reached after four evaluations, far from the
+  // cap's boundary. Restarts from the best point carry on within the same budget.
+  GiveUpOrWalk policy;
+  TunerOptions o = options_for({{"q", 0.0, 1.0}}, TuneAlgorithm::neldermead);
+  o.episodes = 400;
+  o.max_evaluations = 40;
+  o.max_miss = 0.2;
+  o.restarts = false;
+  const TuneResult once = tune(axis_scenario(), policy, o);
+  ASSERT_EQ(once.runs.size(), 1U);
+  EXPECT_EQ(once.stop_reason, "xtol_reached");
+  EXPECT_LT(once.trace.size(), 10U);
+  o.restarts = true;
+  const TuneResult restarted = tune(axis_scenario(), policy, o);
+  EXPECT_GT(restarted.runs.size(), 1U);
+  EXPECT_LE(restarted.trace.size(), 40U);
+  EXPECT_TRUE(restarted.ended == "budget" || restarted.ended == "converged") << restarted.ended;
+  EXPECT_EQ(once.ended, "converged");
+  std::size_t evaluations = 0;
+  for (const TuneRun& run : restarted.runs) evaluations += run.evaluations;
+  EXPECT_EQ(evaluations, restarted.trace.size());
+  // Each restart starts from the best point so far, with half the step before it.
+  for (std::size_t i = 1; i < restarted.runs.size(); ++i) {
+    EXPECT_DOUBLE_EQ(restarted.runs[i].initial_step, restarted.runs[i - 1].initial_step / 2.0);
+  }
+  EXPECT_LT(restarted.best_point()->estimate.statistic, once.best_point()->estimate.statistic);
+}
 
 TEST(Tuner, ReportsAnInfeasibleCapAsInfeasible) {
   GiveUpOrWalk policy;
@@ -302,6 +351,7 @@ TEST(Tuner, StopsTheSearchWithTheMessageOfAFailingEvaluation) {
   ASSERT_TRUE(r.failed());
   EXPECT_NE(r.error.find("the stub cannot run above w = 5"), std::string::npos) << r.error;
   EXPECT_EQ(r.stop_reason, "forced_stop");
+  EXPECT_EQ(r.ended, "error");
   EXPECT_EQ(r.trace.size(), 1U);
   EXPECT_TRUE(r.best.has_value());
   EXPECT_FALSE(r.fresh.has_value());  // no re-evaluation after a failure
@@ -330,6 +380,7 @@ TEST(Tuner, ReportsEveryEvaluationInTheTraceAndTheJson) {
   EXPECT_EQ(j.at("best").at("in_search").at("seed"), o.seed);
   EXPECT_EQ(j.at("best").at("fresh").at("seed"), r.fresh_seed);
   EXPECT_EQ(j.at("fresh_report").at("seed"), r.fresh_seed);
+  EXPECT_EQ(j.at("runs").size(), r.runs.size());
   std::ostringstream csv;
   write_trace_csv(csv, r);
   const std::string rows = csv.str();
@@ -399,16 +450,21 @@ TEST(TunerObjective, RanksEveryPointOverTheCapBehindEveryPointWithin) {
   ObjectiveEstimate e;
   e.statistic = 200.0;
   e.miss_rate = 0.03;
-  EXPECT_DOUBLE_EQ(penalised_objective(e, 1000, 0.05), 200.0);
-  EXPECT_DOUBLE_EQ(penalised_objective(e, 1000, 0.02), 1000.0 * 1.01);
+  e.miss_rate_ci = {0.02, 0.045};
+  EXPECT_DOUBLE_EQ(penalised_objective(e, 1000, {0.05}), 200.0);
+  EXPECT_DOUBLE_EQ(penalised_objective(e, 1000, {0.02}), 1000.0 * 1.01);
+  // On the upper bound of the interval, the same point breaks a cap its estimate meets.
+  EXPECT_DOUBLE_EQ(penalised_objective(e, 1000, {0.04, CapOn::upper95}), 1000.0 * 1.005);
+  EXPECT_DOUBLE_EQ(penalised_objective(e, 1000, {0.05, CapOn::upper95}), 200.0);
   // Over the cap, a quicker statistic does not help: only the excess counts.
   e.statistic = 5.0;
-  EXPECT_DOUBLE_EQ(penalised_objective(e, 1000, 0.02), 1000.0 * 1.01);
+  EXPECT_DOUBLE_EQ(penalised_objective(e, 1000, {0.02}), 1000.0 * 1.01);
   e.miss_rate = 0.5;
-  EXPECT_GT(penalised_objective(e, 1000, 0.02), 1000.0 * 1.01);
+  EXPECT_GT(penalised_objective(e, 1000, {0.02}), 1000.0 * 1.01);
   e.statistic = std::nan("");
   EXPECT_DOUBLE_EQ(ranked_statistic(e, 1000), 1000.0);  // nothing found: the step limit
-  EXPECT_THROW(penalised_objective(e, 1000, 1.5), std::invalid_argument);
+  EXPECT_THROW(penalised_objective(e, 1000, {1.5}), std::invalid_argument);
+  EXPECT_THROW(parse_cap_on("upper"), std::invalid_argument);
 }
 
 TEST(TunerObjective, QuantileIntervalMatchesTheMedianIntervalAtOneHalf) {

@@ -149,7 +149,8 @@ Verdict judge(const Tally& tally, const ExactSampler& sampler) {
   for (const auto& [xy, counts] : tally.counts) {
     const Offset d{xy.first, xy.second};  // the source is at the origin
     std::vector<double> p(4);
-    for (int dx = -1; dx <= 1; ++dx) p[static_cast<std::size_t>(2 + dx)] = sampler.hit_probability(d, dx);
+    for (int dx = -1; dx <= 1; ++dx)
+      p[static_cast<std::size_t>(2 + dx)] = sampler.hit_probability(d, dx);
     p[0] = 1.0 - p[1] - p[2] - p[3];
     long n = 0;
     for (long c : counts) n += c;
@@ -169,7 +170,8 @@ Verdict judge(const Tally& tally, const ExactSampler& sampler) {
 }
 
 // A path: the site at each step. `plume_rows` bounds the rows the plume must simulate.
-void expect_agreement(const PlumeParams& params, const std::vector<Site>& path, std::uint64_t seed) {
+void expect_agreement(const PlumeParams& params, const std::vector<Site>& path,
+                      std::uint64_t seed) {
   int rows = 1;
   for (Site s : path) rows = std::max(rows, s.y);
   BruteForcePlume plume(params, rows, Rng(seed));
@@ -186,12 +188,13 @@ void expect_agreement(const PlumeParams& params, const std::vector<Site>& path, 
     const Verdict v = judge(*tally, sampler);
     EXPECT_GE(v.smallest_expected, 5.0) << "the path is too short for the chi-square approximation";
     EXPECT_LT(v.statistic, chi_square_critical(v.dof, kAlpha))
-        << (tally == &brute ? "brute-force plume" : "exact sampler") << ": chi-square " << v.statistic
-        << " on " << v.dof << " degrees of freedom";
+        << (tally == &brute ? "brute-force plume" : "exact sampler") << ": chi-square "
+        << v.statistic << " on " << v.dof << " degrees of freedom";
   }
 }
 
-const std::vector<PlumeParams> kWinds = {PlumeParams{}, wind(0.2, 0.3, 0.5, 0.03), wind(0.45, 0.1, 0.45)};
+const std::vector<PlumeParams> kWinds = {PlumeParams{}, wind(0.2, 0.3, 0.5, 0.03),
+                                         wind(0.45, 0.1, 0.45)};
 
 TEST(ExactSamplerAgainstBruteForce, AStationarySearcherSeesTheSameHitsAndDirections) {
   constexpr int kSteps = 100000;

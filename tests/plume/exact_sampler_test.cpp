@@ -68,10 +68,12 @@ TEST(ExactSampler, RefusesInvalidParametersAndTooFewRows) {
 TEST(ExactSampler, HitProbabilityIsTheLawTimesTheSurvivalOfTheRowsPatch) {
   const PlumeParams p = wind(0.2, 0.3, 0.5, 0.05);
   const ExactSampler s(p, 40);
-  for (const Offset d : {Offset{0, 1}, Offset{3, 7}, Offset{-5, 12}, Offset{12, 40}, Offset{0, 40}}) {
+  for (const Offset d :
+       {Offset{0, 1}, Offset{3, 7}, Offset{-5, 12}, Offset{12, 40}, Offset{0, 40}}) {
     const double expected = std::pow(0.95, d.y) * s.law()(d.y, d.x);
     EXPECT_NEAR(s.hit_probability(d), expected, 1e-15 * expected + 1e-300) << to_string(d);
-    const double by_direction = s.hit_probability(d, -1) + s.hit_probability(d, 0) + s.hit_probability(d, 1);
+    const double by_direction =
+        s.hit_probability(d, -1) + s.hit_probability(d, 0) + s.hit_probability(d, 1);
     EXPECT_NEAR(by_direction, s.hit_probability(d), 1e-14 * s.hit_probability(d)) << to_string(d);
   }
   EXPECT_DOUBLE_EQ(s.survival(10), std::pow(0.95, 10));
@@ -94,7 +96,8 @@ TEST(ExactSampler, SensesNothingOnOrUpwindOfTheSourcesRowAndDrawsNothingThere) {
   const ExactSampler s(PlumeParams{}, 10);
   Rng rng(3);
   const Rng before = rng;
-  for (const Offset d : {Offset{0, 0}, Offset{1, -1}, Offset{0, -5}, Offset{7, 3}, Offset{0, 2, 1}}) {
+  for (const Offset d :
+       {Offset{0, 0}, Offset{1, -1}, Offset{0, -5}, Offset{7, 3}, Offset{0, 2, 1}}) {
     EXPECT_EQ(s.hit_probability(d), 0.0) << to_string(d);
     EXPECT_EQ(s.observe(d, rng), Observation::nothing()) << to_string(d);
   }
@@ -113,7 +116,8 @@ TEST(ExactSampler, ObservationsFollowTheirProbabilities) {
   for (const PlumeParams& p : {PlumeParams{}, wind(0.2, 0.3, 0.5, 0.02), wind(0.5, 0.0, 0.5)}) {
     const ExactSampler s(p, 30);
     Rng rng(11);
-    for (const Offset d : {Offset{0, 1}, Offset{1, 2}, Offset{-2, 5}, Offset{4, 12}, Offset{0, 30}}) {
+    for (const Offset d :
+         {Offset{0, 1}, Offset{1, 2}, Offset{-2, 5}, Offset{4, 12}, Offset{0, 30}}) {
       std::vector<long> counts(4, 0);
       for (int i = 0; i < kDraws; ++i) ++counts[outcome(s.observe(d, rng))];
       const std::vector<double> expected = outcome_probabilities(s, d);
@@ -141,13 +145,16 @@ TEST(ExactSampler, FirstContactIsAHitWithTheConditionalDirectionLaw) {
       ++counts[static_cast<std::size_t>(o.dx + 1)];
     }
     std::vector<double> expected(3);
-    for (int dx = -1; dx <= 1; ++dx) expected[static_cast<std::size_t>(dx + 1)] = s.direction_probability(d, dx);
+    for (int dx = -1; dx <= 1; ++dx)
+      expected[static_cast<std::size_t>(dx + 1)] = s.direction_probability(d, dx);
     const int dof = degrees_of_freedom(expected);
     if (dof == 0) {  // a single possible direction: straight along the edge of the cone
-      for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(counts[k], expected[k] > 0 ? kDraws : 0) << to_string(d);
+      for (std::size_t k = 0; k < 3; ++k)
+        EXPECT_EQ(counts[k], expected[k] > 0 ? kDraws : 0) << to_string(d);
       continue;
     }
-    EXPECT_LT(chi_square_statistic(counts, expected), chi_square_critical(dof, kAlpha)) << to_string(d);
+    EXPECT_LT(chi_square_statistic(counts, expected), chi_square_critical(dof, kAlpha))
+        << to_string(d);
   }
 }
 
@@ -173,7 +180,8 @@ TEST(ExactSampler, CopiesShareTheTablesAndOutliveTheOriginal) {
   EXPECT_EQ(copy.hit_probability(Offset{1, 5}), expected);
   Rng a(8), b(8);
   const ExactSampler again(wind(0.2, 0.3, 0.5, 0.05), 20);
-  for (int i = 0; i < 1000; ++i) ASSERT_EQ(copy.observe(Offset{1, 5}, a), again.observe(Offset{1, 5}, b));
+  for (int i = 0; i < 1000; ++i)
+    ASSERT_EQ(copy.observe(Offset{1, 5}, a), again.observe(Offset{1, 5}, b));
 }
 
 }  // namespace

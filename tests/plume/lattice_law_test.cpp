@@ -178,8 +178,8 @@ TEST(GaussianEq1, IsCentredOnTheDriftForABiasedWind) {
   const double y = 50;
   const double centre = p.drift() * y;
   EXPECT_NEAR(gaussian_eq1(p, centre + 2, y), gaussian_eq1(p, centre - 2, y), 1e-15);
-  EXPECT_NEAR(gaussian_eq1(p, centre, y), 1 / std::sqrt(2 * std::numbers::pi * p.variance_per_step() * y),
-              1e-15);
+  EXPECT_NEAR(gaussian_eq1(p, centre, y),
+              1 / std::sqrt(2 * std::numbers::pi * p.variance_per_step() * y), 1e-15);
   // A deterministic wind is a point mass on the drift.
   const PlumeParams frozen = wind(0, 0, 1);
   EXPECT_EQ(gaussian_eq1(frozen, 9, 9), 1.0);

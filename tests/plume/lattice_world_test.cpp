@@ -35,12 +35,14 @@ PlumeParams wind(double pl, double p0, double pr) {
 TEST(LatticeWorld, RefusesAStartOnOrUpwindOfTheSource) {
   for (const Site s : {Site{0, 0}, Site{3, 0}, Site{0, -4}}) {
     EXPECT_THAT(refusal(PlumeParams{}, s),
-                AllOf(HasSubstr("the start must be downwind of the source (y0 >= 1)"), HasSubstr(to_string(s))));
+                AllOf(HasSubstr("the start must be downwind of the source (y0 >= 1)"),
+                      HasSubstr(to_string(s))));
   }
 }
 
 TEST(LatticeWorld, RefusesAStartNoPatchCanReach) {
-  EXPECT_THAT(refusal(PlumeParams{}, Site{6, 5}), AllOf(HasSubstr("no patch can reach (6,5)"), HasSubstr("never")));
+  EXPECT_THAT(refusal(PlumeParams{}, Site{6, 5}),
+              AllOf(HasSubstr("no patch can reach (6,5)"), HasSubstr("never")));
   // A wind that always blows to the right puts the patch of row 4 at x = 4 only.
   EXPECT_THAT(refusal(wind(0, 0, 1), Site{0, 4}), HasSubstr("no patch can reach (0,4)"));
   EXPECT_EQ(refusal(wind(0, 0, 1), Site{4, 4}), "");
@@ -100,7 +102,8 @@ TEST(LatticeWorld, CountsDiagonalUpwindStepsAsOneMove) {
 }
 
 TEST(LatticeWorld, FirstContactIsAHitAtTheStartWithTheConditionalDirection) {
-  constexpr double kAlpha = 1e-3;  // the chi-square test fails for a correct world with this probability
+  constexpr double kAlpha =
+      1e-3;  // the chi-square test fails for a correct world with this probability
   constexpr int kDraws = 60000;
   const LatticeWorld world(wind(0.2, 0.3, 0.5), Site{3, 12});
   Rng rng(21);
@@ -114,7 +117,8 @@ TEST(LatticeWorld, FirstContactIsAHitAtTheStartWithTheConditionalDirection) {
   }
   std::vector<double> expected(3);
   for (int dx = -1; dx <= 1; ++dx) {
-    expected[static_cast<std::size_t>(dx + 1)] = world.sampler().direction_probability(Offset{3, 12}, dx);
+    expected[static_cast<std::size_t>(dx + 1)] =
+        world.sampler().direction_probability(Offset{3, 12}, dx);
   }
   EXPECT_LT(olfsearch::testing::chi_square_statistic(counts, expected),
             olfsearch::testing::chi_square_critical(2, kAlpha));

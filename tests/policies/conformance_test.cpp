@@ -3,10 +3,13 @@
 // moves only, reset() restores a fresh episode, the same seed gives the same trajectory,
 // and from a start three rows downwind of the source it finds the source, in every
 // episode for the policies that never miss, and otherwise at the rate the policy's own
-// allowance states.
+// allowance states. The same contract holds in the isotropic benchmark's world, in 1, 2
+// and 3 dimensions, for every policy that runs there; a policy refuses a world (its
+// reset() throws) exactly when it is listed as refusing it below.
 
 #include <cstdlib>
 #include <map>
+#include <set>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,7 +18,10 @@
 #include <gtest/gtest.h>
 
 #include "eval/episode.hpp"
+#include "eval/evaluator.hpp"
+#include "eval/isotropic_scenario.hpp"
 #include "eval/scenario.hpp"
+#include "plume/isotropic_world.hpp"
 #include "policies/registry.hpp"
 
 namespace olfsearch::policies {
@@ -26,6 +32,28 @@ eval::Scenario lattice(plume::Site start, long max_steps) {
   config.start = start;
   config.max_steps = max_steps;
   return eval::make_lattice_scenario(config);
+}
+
+eval::Scenario isotropic(int dims, double lambda, int grid, long max_steps) {
+  eval::IsotropicScenarioConfig config;
+  config.model.dims = dims;
+  config.model.lambda = lambda;
+  config.model.grid_size = grid;
+  config.max_steps = max_steps;
+  return eval::make_isotropic_scenario(config);
+}
+
+// The policies that refuse a world, and why.
+const std::set<std::string>& lattice_refusals() {
+  // They weigh the distance to the source, which means nothing for the sources a lattice
+  // searcher has passed (it never moves downwind).
+  static const std::set<std::string> names{"space-aware-infotaxis", "mean-distance"};
+  return names;
+}
+const std::set<std::string>& isotropic_refusals() {
+  // They read the wind direction of a lattice hit, which the isotropic world has not.
+  static const std::set<std::string> names{"passive", "cone", "pruned"};
+  return names;
 }
 
 void expect_same(const eval::Trajectory& a, const eval::Trajectory& b) {
@@ -41,9 +69,32 @@ void expect_same(const eval::Trajectory& a, const eval::Trajectory& b) {
 class PolicyConformance : public ::testing::TestWithParam<std::string> {
  protected:
   std::unique_ptr<Policy> make() const { return builtin_registry().create(GetParam()); }
+  bool runs_on_lattice() const { return lattice_refusals().count(GetParam()) == 0; }
+  bool runs_on_isotropic() const { return isotropic_refusals().count(GetParam()) == 0; }
 };
 
+#define SKIP_UNLESS(runs, world) \
+  if (!(runs)) GTEST_SKIP() << GetParam() << " refuses the " world " world (see RefusesExactlyTheWorldsItDeclares)"
+
+TEST_P(PolicyConformance, RefusesExactlyTheWorldsItDeclares) {
+  const auto check = [&](const eval::Scenario& scenario, bool runs) {
+    if (runs) {
+      EXPECT_NO_THROW(eval::Evaluator(scenario, *make())) << scenario.describe();
+      return;
+    }
+    try {
+      eval::Evaluator(scenario, *make());
+      ADD_FAILURE() << GetParam() << " accepted " << scenario.describe();
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(GetParam()), std::string::npos) << e.what();
+    }
+  };
+  check(lattice({0, 8}, 100), runs_on_lattice());
+  check(isotropic(2, 1.0, 0, 100), runs_on_isotropic());
+}
+
 TEST_P(PolicyConformance, MakesOnlyLegalLatticeMovesAndNeverFails) {
+  SKIP_UNLESS(runs_on_lattice(), "lattice");
   for (const plume::Site start : {plume::Site{0, 8}, plume::Site{3, 8}, plume::Site{-5, 8}}) {
     const eval::Scenario scenario = lattice(start, 2000);
     auto policy = make();
@@ -62,6 +113,7 @@ TEST_P(PolicyConformance, MakesOnlyLegalLatticeMovesAndNeverFails) {
 }
 
 TEST_P(PolicyConformance, ResetRestoresAFreshEpisode) {
+  SKIP_UNLESS(runs_on_lattice(), "lattice");
   const eval::Scenario scenario = lattice({2, 10}, 5000);
   auto fresh = make();
   eval::Trajectory expected;
@@ -82,6 +134,7 @@ TEST_P(PolicyConformance, ResetRestoresAFreshEpisode) {
 }
 
 TEST_P(PolicyConformance, TheSameSeedGivesTheSameTrajectory) {
+  SKIP_UNLESS(runs_on_lattice(), "lattice");
   const eval::Scenario scenario = lattice({-3, 12}, 5000);
   for (std::uint64_t i = 0; i < 3; ++i) {
     eval::Trajectory a;
@@ -104,6 +157,7 @@ const std::map<std::string, double>& miss_allowances() {
 }
 
 TEST_P(PolicyConformance, FindsTheSourceFromThreeRowsDownwind) {
+  SKIP_UNLESS(runs_on_lattice(), "lattice");
   constexpr std::uint64_t kEpisodes = 200;
   const eval::Scenario scenario = lattice({0, 3}, 10000);
   auto policy = make();
@@ -120,6 +174,90 @@ TEST_P(PolicyConformance, FindsTheSourceFromThreeRowsDownwind) {
   }
   // Misses ~ Binomial(n, q) with q <= the allowance; the bound is the binomial quantile
   // that a correct policy exceeds with probability below 1e-4.
+  const boost::math::binomial_distribution<> law(kEpisodes, allowance->second);
+  const double bound = boost::math::quantile(boost::math::complement(law, 1e-4));
+  EXPECT_LE(static_cast<double>(misses), bound) << GetParam();
+}
+
+TEST_P(PolicyConformance, MakesOnlyLegalIsotropicMovesAndNeverFails) {
+  SKIP_UNLESS(runs_on_isotropic(), "isotropic");
+  for (const int dims : {1, 2, 3}) {
+    const eval::Scenario scenario = isotropic(dims, 1.0, dims == 3 ? 9 : 0, 300);
+    const auto& world = dynamic_cast<const plume::IsotropicWorld&>(*scenario.world);
+    auto policy = make();
+    for (std::uint64_t i = 0; i < 6; ++i) {
+      eval::Trajectory t;
+      const eval::EpisodeRecord r = eval::run_episode(scenario, *policy, 7, i, &t);
+      ASSERT_NE(r.status, eval::EpisodeStatus::error) << r.error;
+      ASSERT_EQ(static_cast<long>(t.points.size()), r.steps + 1);
+      for (std::size_t k = 1; k < t.points.size(); ++k) {
+        EXPECT_TRUE(world.contains(t.points[k].position)) << plume::to_string(t.points[k].position);
+        // One cell along one axis, or none when the move ran into the grid's boundary.
+        EXPECT_LE((t.points[k].position - t.points[k - 1].position).manhattan(), 1) << "at " << k << " in " << dims << "-D";
+      }
+    }
+  }
+}
+
+TEST_P(PolicyConformance, ResetRestoresAFreshIsotropicEpisode) {
+  SKIP_UNLESS(runs_on_isotropic(), "isotropic");
+  const eval::Scenario scenario = isotropic(2, 1.0, 0, 2000);
+  auto fresh = make();
+  eval::Trajectory expected;
+  const eval::EpisodeRecord first = eval::run_episode(scenario, *fresh, 11, 5, &expected);
+  auto used = make();
+  for (std::uint64_t i = 0; i < 5; ++i) eval::run_episode(scenario, *used, 11, i);
+  eval::Trajectory again;
+  EXPECT_EQ(eval::run_episode(scenario, *used, 11, 5, &again), first);
+  expect_same(again, expected);
+  auto cloned = used->clone();
+  eval::Trajectory from_clone;
+  EXPECT_EQ(eval::run_episode(scenario, *cloned, 11, 5, &from_clone), first);
+  expect_same(from_clone, expected);
+}
+
+TEST_P(PolicyConformance, TheSameSeedGivesTheSameIsotropicTrajectory) {
+  SKIP_UNLESS(runs_on_isotropic(), "isotropic");
+  const eval::Scenario scenario = isotropic(3, 1.0, 9, 2000);
+  for (std::uint64_t i = 0; i < 3; ++i) {
+    eval::Trajectory a;
+    eval::Trajectory b;
+    const auto ra = eval::run_episode(scenario, *make(), 2024, i, &a);
+    const auto rb = eval::run_episode(scenario, *make(), 2024, i, &b);
+    EXPECT_EQ(ra, rb);
+    expect_same(a, b);
+  }
+}
+
+// The largest rate at which each policy that may miss is allowed not to find the source
+// within 1000 steps in the 1-D benchmark (L = 2, I = 2, 33 cells), and why. Policies
+// absent here must always find it.
+const std::map<std::string, double>& isotropic_miss_allowances() {
+  static const std::map<std::string, double> allowances{
+      // It steps to the likeliest neighbour; once both neighbours have been visited (mass
+      // 0) the tie-break sends it to and fro for good.
+      {"greedy", 0.9},
+  };
+  return allowances;
+}
+
+TEST_P(PolicyConformance, FindsTheSourceInTheOneDimensionalBenchmark) {
+  SKIP_UNLESS(runs_on_isotropic(), "isotropic");
+  constexpr std::uint64_t kEpisodes = 200;
+  const eval::Scenario scenario = isotropic(1, 2.0, 0, 1000);
+  auto policy = make();
+  std::uint64_t misses = 0;
+  for (std::uint64_t i = 0; i < kEpisodes; ++i) {
+    const eval::EpisodeRecord r = eval::run_episode(scenario, *policy, 3, i);
+    ASSERT_NE(r.status, eval::EpisodeStatus::error) << r.error;
+    misses += r.found() ? 0 : 1;
+  }
+  const auto allowance = isotropic_miss_allowances().find(GetParam());
+  if (allowance == isotropic_miss_allowances().end()) {
+    EXPECT_EQ(misses, 0U) << GetParam() << " missed in the 1-D benchmark";
+    return;
+  }
+  // As above: the binomial quantile a correct policy exceeds with probability below 1e-4.
   const boost::math::binomial_distribution<> law(kEpisodes, allowance->second);
   const double bound = boost::math::quantile(boost::math::complement(law, 1e-4));
   EXPECT_LE(static_cast<double>(misses), bound) << GetParam();

@@ -5,11 +5,16 @@
 #include <cstdint>
 #include <memory>
 #include <utility>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include "inference/isotropic_likelihood.hpp"
+#include "inference/likelihood.hpp"
 #include "inference/posterior.hpp"
 #include "plume/isotropic_world.hpp"
 #include "plume/random.hpp"
+#include "policies/policy.hpp"
 
 namespace olfsearch::policies::testing {
 
@@ -50,6 +55,34 @@ inline IsotropicSearch isotropic_search(const plume::IsotropicParams& params, st
     posterior.update(r, world->observe(start.source, r, rng));
   }
   return {world, std::move(posterior), r, start.source};
+}
+
+// A posterior over the grid of `world` whose most probable site is `peak` (peak.x >= 1):
+// uniform, then one hit of a two-outcome likelihood that is 0.9 one cell in +x of the
+// searcher and 0.1 elsewhere, seen at peak - (1, 0, 0).
+inline inference::Posterior peaked_posterior(const plume::IsotropicWorld& world, plume::Site peak) {
+  const inference::SiteBox grid = inference::isotropic_grid_box(world.params());
+  const plume::Offset span = grid.hi - grid.lo;
+  const inference::OffsetBox box{-span, span};
+  Eigen::ArrayXd hit = Eigen::ArrayXd::Constant(static_cast<Eigen::Index>(box.volume()), 0.1);
+  const plume::Offset e{1, 0, 0};
+  hit[(static_cast<Eigen::Index>(e.z - box.lo.z) * box.rows() + (e.y - box.lo.y)) * box.width() + (e.x - box.lo.x)] = 0.9;
+  Eigen::ArrayXd nothing = 1.0 - hit;
+  auto likelihood = std::make_shared<const inference::Likelihood>(
+      "peak", std::vector<plume::Observation>{plume::Observation::nothing(), plume::Observation::hit_count(1)}, box,
+      std::vector<Eigen::ArrayXd>{nothing, hit}, std::vector<double>{1.0, 0.0});
+  inference::Posterior posterior(likelihood, grid);
+  posterior.update(peak - e, plume::Observation::hit_count(1));
+  return posterior;
+}
+
+// What a policy knows at the end of `s`.
+inline Knowledge knowledge_of(const IsotropicSearch& s) {
+  Knowledge k;
+  k.world = s.world.get();
+  k.position = s.position;
+  k.posterior = &s.posterior;
+  return k;
 }
 
 // sum over the cells of the posterior's box of mass(s) * f(s).

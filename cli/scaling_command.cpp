@@ -1,0 +1,123 @@
+// `olfsearch scaling`: one policy at every y0 of a list, and power-law fits of its typical
+// search time against y0 (eval/reproduction_scaling.hpp); a table on stdout, JSON and the
+// plotting script's scaling.csv on request.
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/batch_recorder.hpp"
+#include "cli/command.hpp"
+#include "cli/options.hpp"
+#include "eval/reproduction_scaling.hpp"
+#include "policies/registry.hpp"
+
+namespace olfsearch::cli {
+
+namespace {
+
+struct ScalingCommandOptions {
+  std::string policy;
+  std::string y0;
+  std::string x0 = "0";
+  std::string max_steps = std::to_string(eval::kDefaultMaxSteps);
+  std::string likelihood = "gauss";
+  std::string wind;
+  BatchOptions batch;
+};
+
+std::vector<int> parse_y0_list(const std::string& text) {
+  std::vector<int> values;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', begin);
+    const std::string field = text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+    if (field.empty()) throw UsageError("--y0 expects comma-separated whole numbers, e.g. 25,50,100, got '" + text + "'");
+    values.push_back(static_cast<int>(parse_integer(field, "--y0", 1, 10'000'000)));
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
+  }
+  return values;
+}
+
+eval::ScalingOptions scaling_options(const ScalingCommandOptions& o) {
+  eval::ScalingOptions s;
+  s.y0 = parse_y0_list(o.y0);
+  s.x0 = static_cast<int>(parse_integer(o.x0, "--x0", -10'000'000, 10'000'000));
+  s.episodes = o.batch.episode_count();
+  s.max_steps = static_cast<long>(parse_integer(o.max_steps, "--max-steps", 1, std::numeric_limits<long>::max()));
+  s.likelihood = o.likelihood;
+  if (!o.wind.empty()) s.wind = plume::parse_wind(o.wind);
+  try {
+    s.validate();
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  return s;
+}
+
+void run_scaling(const ScalingCommandOptions& o) {
+  const auto policy = policies::builtin_registry().create(o.policy);
+  const eval::ScalingOptions options = scaling_options(o);
+  const eval::EvaluatorOptions evaluator = o.batch.evaluator_options(policy->name());
+  // Every scenario is built (and so checked) before any file is opened or episode run.
+  std::vector<eval::RunConfig> runs;
+  for (const int y : options.y0) {
+    runs.push_back(planned_run(eval::scaling_scenario(options, y), *policy, options.episodes, evaluator.seed));
+  }
+  const auto json = open_output(o.batch.json, "--json");
+  const auto csv = open_output(o.batch.csv, "--csv");
+  BatchRecorder recorder(o.batch, "scaling", std::move(runs));
+
+  std::cout << policies::to_spec(*policy) << " at y0 = " << o.y0 << " (x0 = " << options.x0 << "), "
+            << options.episodes << " episodes each\n";
+  std::size_t run = 0;
+  const eval::ScalingResult result = eval::scaling_study(
+      options, *policy, evaluator, {},
+      [&](const eval::Scenario& scenario, const policies::Policy& p, std::uint64_t, const eval::EvaluatorOptions& e) {
+        return recorder.evaluate(run++, scenario, p, e);
+      });
+  eval::print_scaling_table(std::cout, result);
+  if (json) {
+    *json << eval::to_json(result).dump(2) << "\n";
+    close_output(*json, o.batch.json);
+  }
+  if (csv) {
+    eval::write_scaling_csv_header(*csv);
+    eval::write_scaling_csv_rows(*csv, result);
+    close_output(*csv, o.batch.csv);
+  }
+  std::vector<eval::Report> reports;
+  for (const eval::ScalingPoint& p : result.points) reports.push_back(p.report);
+  recorder.record(reports);
+}
+
+}  // namespace
+
+void add_scaling_command(CLI::App& app) {
+  auto options = std::make_shared<ScalingCommandOptions>();
+  CLI::App* command = app.add_subcommand(
+      "scaling", "Evaluate one policy at several distances y0 and fit its typical search time as A y0^k");
+  command->add_option("--policy", options->policy, "Policy spec NAME or NAME:k=v,k=v (see `olfsearch policies`)")
+      ->required();
+  command->add_option("--y0", options->y0, "Comma-separated distances downwind of the source, e.g. 25,50,100,200")
+      ->required();
+  command->add_option("--x0", options->x0, "Crosswind offset of every start")->capture_default_str();
+  command->add_option("--max-steps", options->max_steps, "Step limit per episode (censored beyond)")
+      ->capture_default_str();
+  command->add_option("--likelihood", options->likelihood, "Posterior likelihood, gauss (Eq. 1) or exact")
+      ->capture_default_str();
+  command->add_option("--wind", options->wind, "Wind increments pL,p0,pR (default 1/3 each)");
+  add_batch_options(*command, options->batch);
+  add_recording_options(*command, options->batch);
+  // --json and --csv say what they hold here (add_batch_options describes evaluate's).
+  command->get_option("--json")->description(
+      "Write {policy, x0, runs: [one evaluate-style object per y0], fit (the median's), fits: {median, mean, t_s}} "
+      "to FILE");
+  command->get_option("--csv")->description(
+      "Write one row per y0 (docs/plots/README.md's scaling.csv: median with its interval, mean, fitted t_s) to FILE");
+  command->callback([options] { run_scaling(*options); });
+}
+
+}  // namespace olfsearch::cli

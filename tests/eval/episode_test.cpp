@@ -1,0 +1,121 @@
+#include "eval/episode.hpp"
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "eval/scenario.hpp"
+#include "plume/random.hpp"
+#include "policies/registry.hpp"
+
+namespace olfsearch::eval {
+namespace {
+
+using ::testing::HasSubstr;
+
+// A policy that repeats one move, or throws, or gives up: the loop's every exit.
+class Scripted final : public policies::Policy {
+ public:
+  enum class Mode { repeat, give_up_at, throw_at };
+  Scripted(Mode mode, plume::Move move, long at = 0) : mode_(mode), move_(move), at_(at) {}
+  std::string name() const override { return "scripted"; }
+  policies::BeliefNeed needs() const override { return policies::BeliefNeed::contact; }
+  void reset(const policies::EpisodeStart&) override {}
+  policies::Decision act(const policies::Knowledge& k) override {
+    if (mode_ == Mode::give_up_at && k.step == at_) return policies::Decision::surrender();
+    if (mode_ == Mode::throw_at && k.step == at_) throw std::runtime_error("scripted failure");
+    return policies::Decision::go(move_);
+  }
+  std::unique_ptr<Policy> clone() const override { return std::make_unique<Scripted>(*this); }
+
+ private:
+  Mode mode_;
+  plume::Move move_;
+  long at_;
+};
+
+Scenario lattice(plume::Site start, long max_steps = 1000) {
+  LatticeScenarioConfig c;
+  c.start = start;
+  c.max_steps = max_steps;
+  return make_lattice_scenario(c);
+}
+
+TEST(RunEpisode, FindsTheSourceAndRecordsEveryVisitedSite) {
+  const Scenario scenario = lattice({0, 3});
+  auto cone = policies::builtin_registry().create("cone");
+  Trajectory t;
+  const EpisodeRecord r = run_episode(scenario, *cone, 5, 9, &t);
+  EXPECT_EQ(r.status, EpisodeStatus::found);
+  EXPECT_EQ(r.index, 9U);
+  EXPECT_EQ(r.seed, episode_seed(5, 9));
+  ASSERT_EQ(static_cast<long>(t.points.size()), r.steps + 1);
+  EXPECT_EQ(t.points.front().position, (plume::Site{0, 3}));
+  EXPECT_TRUE(t.points.front().observation && t.points.front().observation->is_hit()) << "the first contact";
+  EXPECT_EQ(t.points.back().position, t.source);
+  EXPECT_FALSE(t.points.back().observation) << "nothing is sensed on the source";
+  long hits = 0;
+  for (std::size_t i = 1; i < t.points.size(); ++i) hits += t.points[i].observation && t.points[i].observation->is_hit();
+  EXPECT_EQ(r.hits, hits);
+}
+
+TEST(RunEpisode, TheRecordsSeedIsTheSeedOfTheEpisodesStream) {
+  EXPECT_EQ(plume::Rng(episode_seed(42, 7), 7), plume::stream_for(42, 7));
+  EXPECT_NE(policy_seed(42, 7), episode_seed(42, 7));
+}
+
+TEST(RunEpisode, EndsAsStrandedOnceTheSearcherIsUpwindOfTheSourcesRow) {
+  // Straight upwind from x = 1 passes beside the source and leaves its row at step 4.
+  Scripted up(Scripted::Mode::repeat, plume::lattice_move(0, -1));
+  const EpisodeRecord r = run_episode(lattice({1, 3}), up, 1, 0);
+  EXPECT_EQ(r.status, EpisodeStatus::stranded);
+  EXPECT_EQ(r.steps, 4);
+}
+
+TEST(RunEpisode, EndsAtTheStepLimit) {
+  Scripted stay(Scripted::Mode::repeat, plume::Move::stay());
+  const EpisodeRecord r = run_episode(lattice({0, 20}, 37), stay, 1, 0);
+  EXPECT_EQ(r.status, EpisodeStatus::step_limit);
+  EXPECT_EQ(r.steps, 37);
+}
+
+TEST(RunEpisode, RecordsGivingUp) {
+  Scripted quitter(Scripted::Mode::give_up_at, plume::Move::stay(), 5);
+  const EpisodeRecord r = run_episode(lattice({0, 20}), quitter, 1, 0);
+  EXPECT_EQ(r.status, EpisodeStatus::gave_up);
+  EXPECT_EQ(r.steps, 5);
+}
+
+TEST(RunEpisode, RejectsAMoveTheWorldDoesNotAllowAsAnError) {
+  Scripted downwind(Scripted::Mode::repeat, plume::Move(0, 1));
+  const EpisodeRecord r = run_episode(lattice({0, 20}), downwind, 1, 0);
+  EXPECT_EQ(r.status, EpisodeStatus::error);
+  EXPECT_THAT(r.error, HasSubstr("does not allow"));
+  EXPECT_EQ(r.steps, 0);
+}
+
+TEST(RunEpisode, TurnsAnExceptionIntoAnErrorRecordWithItsMessage) {
+  Scripted failing(Scripted::Mode::throw_at, plume::Move::stay(), 3);
+  const EpisodeRecord r = run_episode(lattice({0, 20}), failing, 1, 0);
+  EXPECT_EQ(r.status, EpisodeStatus::error);
+  EXPECT_EQ(r.error, "scripted failure");
+  EXPECT_EQ(r.steps, 3);
+}
+
+TEST(RunEpisode, KeepsAPosteriorOnlyForPoliciesThatNeedOne) {
+  Scenario without_belief = lattice({0, 6});
+  without_belief.belief = nullptr;
+  auto cone = policies::builtin_registry().create("cone");
+  EXPECT_EQ(run_episode(without_belief, *cone, 1, 0).status, EpisodeStatus::found);
+  auto ml = policies::builtin_registry().create("max-likelihood");
+  const EpisodeRecord r = run_episode(without_belief, *ml, 1, 0);
+  EXPECT_EQ(r.status, EpisodeStatus::error);
+  EXPECT_THAT(r.error, HasSubstr("needs a posterior"));
+  EXPECT_NE(run_episode(lattice({0, 6}), *ml, 1, 0).status, EpisodeStatus::error);
+}
+
+}  // namespace
+}  // namespace olfsearch::eval

@@ -1,0 +1,38 @@
+# cmake -DBUILD_DIR=... -DEXAMPLES_DIR=... -DWORK_DIR=... -DCXX_COMPILER=... -DEPISODES=N -P build_example.cmake
+foreach(variable BUILD_DIR EXAMPLES_DIR WORK_DIR CXX_COMPILER EPISODES)
+  if(NOT DEFINED ${variable})
+    message(FATAL_ERROR "build_example.cmake needs -D${variable}=...")
+  endif()
+endforeach()
+
+function(run_step what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${status}):\n${out}\n${err}")
+  endif()
+  set(step_output "${out}" PARENT_SCOPE)
+endfunction()
+
+file(REMOVE_RECURSE ${WORK_DIR})
+set(prefix ${WORK_DIR}/prefix)
+run_step("installing olfsearch" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+foreach(file bin/olfsearch include/olfsearch/policies/policy.hpp lib/cmake/olfsearch/olfsearchConfig.cmake
+             share/olfsearch/plots/olfsearch_plots.py)
+  if(NOT EXISTS ${prefix}/${file})
+    message(FATAL_ERROR "the installed tree lacks ${file}")
+  endif()
+endforeach()
+# Only the installed package: CMAKE_FIND_USE_PACKAGE_REGISTRY off, the source tree unknown.
+run_step("configuring examples/" ${CMAKE_COMMAND} -S ${EXAMPLES_DIR} -B ${WORK_DIR}/build
+         -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_BUILD_TYPE=Release
+         -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
+run_step("building examples/" ${CMAKE_COMMAND} --build ${WORK_DIR}/build -j 2)
+run_step("running casting_example" ${WORK_DIR}/build/casting_example ${EPISODES})
+message(STATUS "${step_output}")
+foreach(expected "ok    makes only lattice moves" "casting:gain=3")
+  string(FIND "${step_output}" "${expected}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "casting_example did not print '${expected}':\n${step_output}")
+  endif()
+endforeach()
+file(REMOVE_RECURSE ${WORK_DIR})
