@@ -63,8 +63,9 @@ void run_scaling(const ScalingCommandOptions& o) {
   const eval::EvaluatorOptions evaluator = o.batch.evaluator_options(policy->name());
   // Every scenario is built (and so checked) before any file is opened or episode run.
   std::vector<eval::RunConfig> runs;
-  for (const int y : options.y0) {
-    runs.push_back(planned_run(eval::scaling_scenario(options, y), *policy, options.episodes, evaluator.seed));
+  for (std::size_t i = 0; i < options.y0.size(); ++i) {
+    runs.push_back(planned_run(eval::scaling_scenario(options, options.y0[i]), *policy, options.episodes_at(i),
+                               evaluator.seed));
   }
   const auto json = open_output(o.batch.json, "--json");
   const auto csv = open_output(o.batch.csv, "--csv");

@@ -82,6 +82,7 @@ Evaluation evaluate_here(const Scenario& scenario, const policies::Policy& polic
 constexpr int kWorkTag = 1;     // rank 0 -> rank: ranges [begin, end) of indices; none: stop
 constexpr int kRecordsTag = 2;  // rank -> rank 0: the records of the last chunk (none at first)
 constexpr std::chrono::microseconds kPollInterval{200};
+constexpr std::chrono::microseconds kIdlePollInterval{2000};  // at the end, when latency is no matter
 constexpr std::chrono::milliseconds kProgressInterval{250};
 // Broadcast in pieces, since MPI counts are ints.
 constexpr std::size_t kBroadcastPiece = std::size_t{1} << 30;
@@ -123,12 +124,12 @@ std::vector<EpisodeRecord> unpack(const std::vector<char>& bytes) {
 
 // Non-blocking operations completed by polling with sleeps in between: MPI's own
 // blocking calls spin, which would take a core from the ranks still computing.
-void wait_for(MPI_Request& request) {
+void wait_for(MPI_Request& request, std::chrono::microseconds interval = kPollInterval) {
   int done = 0;
   for (;;) {
     MPI_Test(&request, &done, MPI_STATUS_IGNORE);
     if (done != 0) return;
-    std::this_thread::sleep_for(kPollInterval);
+    std::this_thread::sleep_for(interval);
   }
 }
 
@@ -365,7 +366,12 @@ MpiSession::MpiSession([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv
 MpiSession::~MpiSession() {
 #ifdef OLFSEARCH_WITH_MPI
   int finalized = 0;
-  if (joined_ && MPI_Finalized(&finalized) == MPI_SUCCESS && finalized == 0) MPI_Finalize();
+  if (!joined_ || MPI_Finalized(&finalized) != MPI_SUCCESS || finalized != 0) return;
+  // MPI_Finalize waits for every rank, spinning: a rank done early would take a core
+  // from rank 0 while it writes the outputs. Waiting here first, asleep, avoids that.
+  MPI_Request request;
+  if (MPI_Ibarrier(MPI_COMM_WORLD, &request) == MPI_SUCCESS) wait_for(request, kIdlePollInterval);
+  MPI_Finalize();
 #endif
 }
 

@@ -100,6 +100,9 @@ nlohmann::json to_json(const Report& report) {
                                {"p_not_found", v.p_not_found.mean},
                                {"p_not_found_ci95", interval(v.p_not_found.ci)},
                                {"p_not_found_se", v.p_not_found.standard_error},
+                               {"found_mean", v.found_mean.mean},
+                               {"found_mean_ci95", interval(v.found_mean.ci)},
+                               {"found_mean_se", v.found_mean.standard_error},
                                {"plain_mean", plain.mean},
                                {"plain_mean_ci95", interval(plain.ci)},
                                {"plain_se", plain.standard_error},
@@ -148,13 +151,15 @@ void print_table(std::ostream& out, std::span<const Report> reports) {
     if (!r.rollouts || r.summary.episodes == r.summary.misses.error) continue;
     const RolloutSummary& v = *r.rollouts;
     const MeanEstimate plain = censored_mean(r.evaluation.records);
+    const MeanEstimate& f = v.found_mean;
     const MeanEstimate& m = v.mean_steps;
     const MeanEstimate& q = v.p_not_found;
-    out << "  " << r.evaluation.config.policy << ": mean steps (censored at max_steps) " << steps(plain.mean) << " ["
-        << steps(plain.ci.lo) << ", " << steps(plain.ci.hi) << "]; variance-reduced over " << v.rollouts
-        << " rollouts " << steps(m.mean) << " [" << steps(m.ci.lo) << ", " << steps(m.ci.hi)
-        << "], P(not found within max_steps) " << format("%.2e", q.mean) << " ["
-        << format("%.2e", std::max(0.0, q.ci.lo)) << ", " << format("%.2e", q.ci.hi) << "]\n";
+    out << "  " << r.evaluation.config.policy << " variance-reduced (" << v.rollouts << " rollouts): mean steps "
+        << steps(f.mean) << " [" << steps(f.ci.lo) << ", " << steps(f.ci.hi) << "], P(not found within max_steps) "
+        << format("%.2e", q.mean) << " [" << format("%.2e", std::max(0.0, q.ci.lo)) << ", "
+        << format("%.2e", q.ci.hi) << "]; E[min(T, max_steps)] " << steps(m.mean) << " [" << steps(m.ci.lo) << ", "
+        << steps(m.ci.hi) << "] (plain " << steps(plain.mean) << " [" << steps(plain.ci.lo) << ", "
+        << steps(plain.ci.hi) << "])\n";
   }
   for (const Report& r : reports) {
     const MissCounts& m = r.summary.misses;

@@ -62,14 +62,18 @@ ExperimentResult scaling_figure(const ScalingFigureOptions& options, const Exper
   std::vector<ScalingResult> done;
   for (std::size_t i = 0; i < options.studies.size(); ++i) {
     const PolicyScaling& study = options.studies[i];
-    context.say(" scaling of " + policies::to_spec(*contenders[i]) + " over y0 = " +
+    context.say(" scaling of " + short_spec(*contenders[i]) + " over y0 = " +
                 std::to_string(study.options.y0.front()) + ".." + std::to_string(study.options.y0.back()));
-    ScalingResult result = scaling_study(study.options, *contenders[i], context.evaluator_options(""),
-                                         [&](const ScalingResult& partial) {
-                                           std::vector<ScalingResult> so_far = done;
-                                           so_far.push_back(partial);
-                                           r.files = write_scaling_files(so_far, context);
-                                         });
+    ScalingResult result = scaling_study(
+        study.options, *contenders[i], context.evaluator_options(""),
+        [&](const ScalingResult& partial) {
+          std::vector<ScalingResult> so_far = done;
+          so_far.push_back(partial);
+          r.files = write_scaling_files(so_far, context);
+        },
+        [&](const Scenario& scenario, const policies::Policy& policy, std::uint64_t episodes, const EvaluatorOptions&) {
+          return context.evaluate(scenario, policy, episodes);
+        });
     done.push_back(std::move(result));
   }
 
@@ -77,7 +81,8 @@ ExperimentResult scaling_figure(const ScalingFigureOptions& options, const Exper
   char text[400];
   for (std::size_t i = 0; i < done.size(); ++i) {
     const ScalingResult& s = done[i];
-    const std::string name = policies::parse_policy_spec(s.policy).name;
+    const std::string name = contenders[i]->name();
+    const std::string label = short_spec(*contenders[i]);
     by_name[name] = &s;
     const double paper = paper_scaling_exponent(name);
     const StatisticFit& f = s.fit();
@@ -99,7 +104,7 @@ ExperimentResult scaling_figure(const ScalingFigureOptions& options, const Exper
       std::snprintf(text, sizeof text, "; miss rate %.3g..%.3g", miss_lo, miss_hi);
       measured += text;
     }
-    r.findings.push_back({s.policy + ": the typical search time grows as y0^k",
+    r.findings.push_back({label + ": the typical search time grows as y0^k",
                           std::isfinite(paper) ? "k = " + format_number(paper, 4) +
                                                      (name == "pruned" ? " (7/6)" : name == "cone" ? " (5/4)" : " (3/2)")
                           : name == "max-likelihood" ? "no exponent; \"the same drawbacks\" as passive"
@@ -129,12 +134,17 @@ ExperimentResult scaling_figure(const ScalingFigureOptions& options, const Exper
                     "error widened by sqrt(reduced chi-square) when the points scatter more than their errors; the "
                     "mean's and the fitted t_s's exponents follow. The local exponent is the slope between the two "
                     "largest y0.");
-  for (const ScalingResult& s : done) {
-    r.notes.push_back(s.policy + ": " + std::to_string(s.points.empty() ? 0 : s.points.front().report.summary.episodes) +
-                      " episodes per y0, step limit " +
-                      (s.points.empty() ? std::string("-")
-                                        : s.points.front().report.evaluation.config.scenario.value("max_steps", nlohmann::json()).dump()) +
-                      ", " + format_number(s.wall_seconds, 3) + " s");
+  for (std::size_t i = 0; i < done.size(); ++i) {
+    const ScalingResult& s = done[i];
+    std::string episodes;
+    std::string y0;
+    for (const ScalingPoint& p : s.points) {
+      episodes += (episodes.empty() ? "" : "/") + std::to_string(p.report.summary.episodes);
+      y0 += (y0.empty() ? "" : "/") + std::to_string(p.y0);
+    }
+    r.notes.push_back(short_spec(*contenders[i]) + ": " + episodes + " episodes at y0 = " + y0 + ", step limit " +
+                      std::to_string(options.studies[i].options.max_steps) + ", " + format_number(s.wall_seconds, 3) +
+                      " s");
   }
   r.wall_seconds = seconds_since(started);
   return r;
@@ -146,12 +156,16 @@ namespace olfsearch::eval {
 
 namespace {
 
-PolicyScaling study(std::string policy, std::vector<int> y0, std::uint64_t episodes, long max_steps,
+PolicyScaling study(std::string policy, std::vector<int> y0, std::vector<std::uint64_t> episodes, long max_steps,
                     std::string note = "") {
   PolicyScaling s;
   s.policy = std::move(policy);
   s.options.y0 = std::move(y0);
-  s.options.episodes = episodes;
+  if (episodes.size() == 1) {
+    s.options.episodes = episodes.front();
+  } else {
+    s.options.episodes_per_y0 = std::move(episodes);
+  }
   s.options.max_steps = max_steps;
   s.range_note = std::move(note);
   return s;
@@ -168,41 +182,42 @@ const char* kPosteriorNote =
 ReproductionPlan ReproductionPlan::quick() {
   ReproductionPlan p;
   p.name = "quick";
-  p.plume.profile_steps = 20000;
+  p.plume.profile_steps = 50000;
   p.trajectories.batch = 21;
-  p.histograms.episodes = 2000;
-  p.x0.episodes = 400;
-  p.tradeoff.episodes = 500;
+  p.histograms.episodes = 5000;
+  p.x0.episodes = 1000;
+  p.tradeoff.episodes = 2000;
   p.tradeoff.p_c = {0.003, 0.01, 0.03, 0.1};
   p.scaling.studies = {
-      study("passive", {25, 50, 100, 200, 400}, 400, 1000000),
-      study("cone", {25, 50, 100, 200, 400, 800}, 400, kDefaultMaxSteps),
-      study("pruned", {25, 50, 100, 200, 400, 800}, 400, kDefaultMaxSteps),
-      study("max-likelihood", {25, 50}, 40, 3000, kPosteriorNote),
-      study("infotaxis", {25}, 20, 3000, kPosteriorNote),
+      study("passive", {25, 50, 100, 200, 400, 800}, {1000}, 4000000),
+      study("cone", {25, 50, 100, 200, 400, 800}, {2000}, kDefaultMaxSteps),
+      study("pruned", {25, 50, 100, 200, 400, 800}, {2000}, kDefaultMaxSteps),
+      study("max-likelihood", {25, 50, 100}, {100, 60, 30}, 5000, kPosteriorNote),
+      study("infotaxis", {25, 50, 100}, {60, 30, 12}, 5000, kPosteriorNote),
   };
-  p.expected_minutes = 3.0;
+  p.expected_minutes = 2.0;
   return p;
 }
 
 ReproductionPlan ReproductionPlan::full() {
   ReproductionPlan p;
   p.name = "full";
-  p.plume.profile_steps = 200000;
+  p.plume.profile_steps = 1000000;
   p.trajectories.batch = 101;
   p.histograms.episodes = 20000;
   p.x0.x0 = {0, 4, 8, 12, 16, 20};
   p.x0.episodes = 4000;
-  p.tradeoff.episodes = 10000;
+  p.tradeoff.episodes = 20000;
   p.tradeoff.p_c = {0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2};
+  const std::vector<int> far = {25, 50, 100, 200, 400, 800, 1600, 3200};
   p.scaling.studies = {
-      study("passive", {25, 50, 100, 200, 400, 800}, 2000, 2000000),
-      study("cone", {25, 50, 100, 200, 400, 800}, 4000, kDefaultMaxSteps),
-      study("pruned", {25, 50, 100, 200, 400, 800}, 4000, kDefaultMaxSteps),
-      study("max-likelihood", {25, 50, 100}, 200, 10000, kPosteriorNote),
-      study("infotaxis", {25, 50}, 100, 10000, kPosteriorNote),
+      study("passive", far, {4000}, 10000000),
+      study("cone", far, {10000}, 1000000),
+      study("pruned", far, {10000}, 1000000),
+      study("max-likelihood", {25, 50, 100, 200}, {400, 400, 200, 100}, 10000, kPosteriorNote),
+      study("infotaxis", {25, 50, 100, 200}, {400, 200, 100, 30}, 10000, kPosteriorNote),
   };
-  p.expected_minutes = 60.0;
+  p.expected_minutes = 40.0;
   return p;
 }
 

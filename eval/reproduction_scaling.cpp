@@ -125,6 +125,15 @@ void ScalingOptions::validate() const {
     }
   }
   if (episodes < 1) throw std::invalid_argument("a scaling study needs at least one episode per y0");
+  if (!episodes_per_y0.empty()) {
+    if (episodes_per_y0.size() != y0.size()) {
+      throw std::invalid_argument("a scaling study needs one episode count per y0: " + std::to_string(y0.size()) +
+                                  " y0, " + std::to_string(episodes_per_y0.size()) + " counts");
+    }
+    for (const std::uint64_t n : episodes_per_y0) {
+      if (n < 1) throw std::invalid_argument("a scaling study needs at least one episode per y0");
+    }
+  }
   if (max_steps < 1) throw std::invalid_argument("the step limit must be at least 1");
 }
 
@@ -174,8 +183,9 @@ ScalingResult scaling_study(const ScalingOptions& options, const policies::Polic
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     EvaluatorOptions o = evaluator;
     o.progress_label = result.policy + " y0=" + std::to_string(options.y0[i]);
-    Evaluation evaluation = runner ? runner(scenarios[i], policy, options.episodes, o)
-                                   : evaluate_across_ranks(scenarios[i], policy, options.episodes, o);
+    const std::uint64_t episodes = options.episodes_at(i);
+    Evaluation evaluation = runner ? runner(scenarios[i], policy, episodes, o)
+                                   : evaluate_across_ranks(scenarios[i], policy, episodes, o);
     result.points.push_back(make_point(options.y0[i], make_report(std::move(evaluation))));
     fit_scaling(result);
     result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

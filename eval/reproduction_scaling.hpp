@@ -42,12 +42,18 @@ struct ScalingOptions {
   std::vector<int> y0 = {25, 50, 100, 200, 400, 800};
   int x0 = 0;
   std::uint64_t episodes = 1000;
+  // Empty: `episodes` at every y0. Otherwise one count per y0, for policies whose episodes
+  // cost more the farther they start (a posterior policy's cost per step grows as y0^2).
+  std::vector<std::uint64_t> episodes_per_y0;
   long max_steps = kDefaultMaxSteps;
   std::string likelihood = "gauss";
   plume::PlumeParams wind;
 
+  // The episodes at the i-th y0.
+  std::uint64_t episodes_at(std::size_t i) const { return episodes_per_y0.empty() ? episodes : episodes_per_y0.at(i); }
   // Throws std::invalid_argument naming what is wrong: no y0, a y0 < 1, a y0 given twice,
-  // |x0| > y0 (no patch reaches the start), episodes < 1, max_steps < 1.
+  // |x0| > y0 (no patch reaches the start), episodes < 1 (or episodes_per_y0 not one
+  // count >= 1 per y0), max_steps < 1.
   void validate() const;
 };
 

@@ -37,7 +37,7 @@ EvaluatorOptions ExperimentContext::evaluator_options(const std::string& label) 
 
 Evaluation ExperimentContext::evaluate(const Scenario& scenario, const policies::Policy& policy,
                                        std::uint64_t episodes) const {
-  const std::string spec = policies::to_spec(policy);
+  const std::string spec = short_spec(policy);
   Evaluation evaluation = evaluate_across_ranks(scenario, policy, episodes, evaluator_options(spec));
   const Summary s = summarise(evaluation.records);
   const std::string start = scenario.config.contains("start") ? scenario.config["start"].dump() : "";
@@ -125,6 +125,18 @@ std::vector<double> found_times(const Evaluation& evaluation) {
   }
   std::sort(times.begin(), times.end());
   return times;
+}
+
+std::string short_spec(const policies::Policy& policy) {
+  std::string spec = policy.name();
+  char separator = ':';
+  for (const policies::ParameterSpec& p : policy.parameters().specs()) {
+    const double value = policy.get(p.name);
+    if (value == p.default_value) continue;
+    spec += separator + p.name + "=" + csv_number(value);
+    separator = ',';
+  }
+  return spec;
 }
 
 }  // namespace olfsearch::eval

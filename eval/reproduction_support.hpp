@@ -89,7 +89,11 @@ std::string format_with_error(double value, double error);
 // for a value or error that is not finite.
 std::string compare_verdict(double measured, double se, double expected);
 
-// Quantile helpers on search times: the found episodes' times, ascending.
+// The found episodes' search times, ascending.
 std::vector<double> found_times(const Evaluation& evaluation);
+
+// A policy's name with the parameters that differ from their declared defaults, e.g.
+// "pruned:p_c=0.03", "infotaxis": shorter than policies::to_spec, for people.
+std::string short_spec(const policies::Policy& policy);
 
 }  // namespace olfsearch::eval

@@ -64,7 +64,10 @@ ExperimentResult tradeoff_figure(const TradeoffFigureOptions& options, const Exp
     const bool misses = s.miss_rate_ci.lo > 0.0;
     r.findings.push_back({"pruned at p_c = " + csv_number(options.p_c[i]) + ": faster than cone, at a small miss rate",
                           "\"diminishes the search time at the expense of a small probability to lose the plume\"", text,
-                          faster && misses ? "yes" : faster ? "faster, no miss measured" : misses ? "no: misses, not faster" : "no"});
+                          faster && misses ? "yes"
+                          : faster         ? "faster; no miss measured"
+                          : misses         ? "no: misses without a measurable gain"
+                                           : "no measurable gain, no miss measured"});
   }
   // The trade-off itself: more pruning, more misses.
   bool rising = true;

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include <boost/math/distributions/normal.hpp>
+
 #include "eval/episode.hpp"
 #include "inference/posterior.hpp"
 #include "plume/random.hpp"
@@ -45,6 +47,39 @@ MeanEstimate estimate(const std::vector<double>& values, double confidence) {
     e.standard_error = std::sqrt(ss / static_cast<double>(values.size() - 1) / static_cast<double>(values.size()));
   }
   e.ci = mean_interval(values, confidence);
+  return e;
+}
+
+// mean(w) / (1 - mean(q)) with the delta method's standard error:
+// var = (var(w) + 2 R cov(w, q) + R^2 var(q)) / (n (1 - mean(q))^2).
+MeanEstimate ratio_estimate(const std::vector<double>& w, const std::vector<double>& q, double confidence) {
+  MeanEstimate e;
+  e.count = w.size();
+  const double n = static_cast<double>(w.size());
+  const double mw = std::accumulate(w.begin(), w.end(), 0.0) / n;
+  const double mq = std::accumulate(q.begin(), q.end(), 0.0) / n;
+  const double found = 1.0 - mq;
+  e.mean = found > 0.0 ? mw / found : NAN;
+  if (w.size() < 2 || !(found > 0.0)) {
+    e.standard_error = NAN;
+    e.ci = {NAN, NAN};
+    return e;
+  }
+  double vw = 0.0;
+  double vq = 0.0;
+  double cwq = 0.0;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    vw += (w[i] - mw) * (w[i] - mw);
+    vq += (q[i] - mq) * (q[i] - mq);
+    cwq += (w[i] - mw) * (q[i] - mq);
+  }
+  vw /= n - 1.0;
+  vq /= n - 1.0;
+  cwq /= n - 1.0;
+  const double r = e.mean;
+  e.standard_error = std::sqrt(std::max(0.0, vw + 2.0 * r * cwq + r * r * vq) / n) / found;
+  const double z = boost::math::quantile(boost::math::complement(boost::math::normal(), (1.0 - confidence) / 2.0));
+  e.ci = {e.mean - z * e.standard_error, e.mean + z * e.standard_error};
   return e;
 }
 
@@ -108,7 +143,9 @@ Rollout run_rollout(const Scenario& scenario, policies::Policy& policy, std::uin
       out.steps = ++k.step;
       const inference::Predictive predictive = posterior.predictive(k.position);
       const double rest = 1.0 - predictive.found;
+      const double before = survival;
       survival *= std::max(0.0, rest);
+      out.found_steps += static_cast<double>(k.step) * (before - survival);
       if (!(rest > 0.0)) continue;  // found for sure: the next check ends the rollout
       const double total = std::accumulate(predictive.outcome.begin(), predictive.outcome.end(), 0.0);
       const int outcome = draw_outcome(predictive.outcome, total, rng.uniform());
@@ -161,6 +198,7 @@ RolloutSummary summarise_rollouts(std::span<const Rollout> rollouts, double tole
   s.tolerance = tolerance;
   std::vector<double> v;
   std::vector<double> q;
+  std::vector<double> w;
   for (const Rollout& r : rollouts) {
     if (!r.ok()) {
       ++s.errors;
@@ -168,6 +206,7 @@ RolloutSummary summarise_rollouts(std::span<const Rollout> rollouts, double tole
     }
     v.push_back(r.mean_steps);
     q.push_back(r.p_not_found);
+    w.push_back(r.found_steps);
     if (r.converged) ++s.converged;
   }
   if (v.empty()) {
@@ -177,6 +216,7 @@ RolloutSummary summarise_rollouts(std::span<const Rollout> rollouts, double tole
   s.rollouts = v.size();
   s.mean_steps = estimate(v, confidence);
   s.p_not_found = estimate(q, confidence);
+  s.found_mean = ratio_estimate(w, q, confidence);
   return s;
 }
 

@@ -13,12 +13,17 @@
 // posterior), and accumulates
 //
 //   S_t = P(T > t | history) = prod_{u = 0}^{t} (1 - m_u),
-//   V   = sum_{t = 0}^{Tmax - 1} S_t,    E[V] = E[min(T, Tmax)],
-//   Q   = S_Tmax,                        E[Q] = P(T > Tmax),
+//   V   = sum_{t = 0}^{Tmax - 1} S_t,                   E[V] = E[min(T, Tmax)],
+//   Q   = S_Tmax,                                       E[Q] = P(T > Tmax),
+//   W   = sum_{t = 1}^{Tmax} t (S_{t-1} - S_t) = V - Tmax Q,   E[W] = E[T; T <= Tmax],
 //
 // T the search time and Tmax the step limit. V and Q average over where the source is at
 // every step instead of sampling it, which removes most of the variance of the plain
-// estimator (the mean of min(T, Tmax) over episodes with a drawn source). A rollout stops
+// estimator (the mean of min(T, Tmax) over episodes with a drawn source), and see rare
+// events the plain estimator misses: a rollout whose policy loops for good with mass left
+// elsewhere keeps Q > 0 and adds Tmax Q to V. The mean search time of the episodes that
+// find the source within the limit, Loisy & Eloy's figure and the evaluator's, is the
+// ratio E[W] / (1 - E[Q]), free of that Tmax term. A rollout stops
 // early once S_t < tolerance (default 1e-6, Loisy & Eloy's): the rest of V, below
 // tolerance times the remaining mean search time, is dropped. Policies that give up are
 // taken never to find the source afterwards. Sources the searcher can no longer reach
@@ -52,6 +57,7 @@ struct Rollout {
   std::uint64_t index = 0;
   long steps = 0;             // steps simulated
   double mean_steps = 0.0;    // V
+  double found_steps = 0.0;   // W
   double p_not_found = 0.0;   // Q: S at the step limit (0 when the rollout converged first)
   bool converged = false;     // stopped because S fell below the tolerance
   std::string error;          // the exception's message when the rollout failed; empty otherwise
@@ -94,6 +100,9 @@ struct RolloutSummary {
   double tolerance = kDefaultSurvivalTolerance;
   MeanEstimate mean_steps;   // of V: E[min(T, max_steps)]
   MeanEstimate p_not_found;  // of Q: P(T > max_steps)
+  // E[T | T <= max_steps] = mean(W) / (1 - mean(Q)), its standard error by the delta
+  // method and a normal interval.
+  MeanEstimate found_mean;
 };
 
 // Throws std::invalid_argument when every rollout failed (or there is none).

@@ -100,6 +100,7 @@ nlohmann::json to_json(const TuneResult& result) {
   for (const TuneRun& run : result.runs) {
     runs.push_back({{"start", named_values(o.ranges, run.start)},
                     {"initial_step", run.initial_step},
+                    {"constraint_margin", run.constraint_margin},
                     {"nlopt_result", run.nlopt_result},
                     {"stop_reason", run.stop_reason},
                     {"evaluations", run.evaluations},

@@ -7,7 +7,8 @@
 // objective, objective_over ("found episodes"), max_miss (null without a cap), cap_on,
 // constraint ("constraint", "penalty" or "none"), episodes, seed, fresh_episodes,
 // fresh_seed, max_evals, x_tolerance, initial_step, restarts, runs [{start,
-// initial_step, nlopt_result, stop_reason, evaluations, nlopt_evaluations}] (the first
+// initial_step, constraint_margin, nlopt_result, stop_reason, evaluations,
+// nlopt_evaluations}] (the first
 // run and every restart), ended ("budget", "converged" or "error": why the search as a
 // whole ended), stop_reason (the last run's NLopt result), nlopt_result,
 // nlopt_evaluations, nlopt_optimum {name: value}, nlopt_value, error (null unless the

@@ -129,10 +129,17 @@ class Search {
     return p ? p->objective : HUGE_VAL;
   }
 
+  // miss - max_miss + margin <= 0: see set_margin.
   double constraint(const std::vector<double>& u) {
     const TunePoint* p = guarded(u);
-    return p ? options_.cap().rate(p->estimate) - options_.max_miss : 0.0;
+    return p ? options_.cap().rate(p->estimate) - options_.max_miss + margin_ : 0.0;
   }
+
+  // The miss rate of a fixed set of episodes moves in steps of one episode, 1/N, and is
+  // flat in between, over a wide tread where episodes are sparse; COBYLA's linear model,
+  // aimed exactly at the cap, lands on the tread it stands on. So it aims `margin`
+  // inside the cap (feasibility itself is judged on the exact cap).
+  void set_margin(double margin) { margin_ = margin; }
 
   const std::string& failure() const { return failure_; }
   // The scaled coordinates of the best point so far.
@@ -206,6 +213,7 @@ class Search {
   std::optional<Evaluation> best_evaluation_;
   std::vector<double> best_unit_;
   std::vector<double> initial_unit_;
+  double margin_ = 0.0;
   std::string failure_;
 };
 
@@ -382,11 +390,16 @@ TuneResult tune(const Scenario& scenario, const policies::Policy& policy, const 
   opt.set_xtol_abs(std::vector<double>(n, options.x_tolerance));
 
   const auto budget_left = [&] { return static_cast<int>(result.trace.size()) < options.max_evaluations; };
+  const bool constrained = result.constraint == "constraint";
+  const auto episodes = static_cast<double>(options.episodes);
   double step = options.initial_step;
+  double margin = 0.5;  // COBYLA's, in episodes: half of one
   while (true) {
     TuneRun run;
     run.start = unit_values(options.ranges, u);
     run.initial_step = step;
+    run.constraint_margin = constrained ? margin / episodes : 0.0;
+    search.set_margin(run.constraint_margin);
     const std::size_t before = result.trace.size();
     // A restart's first call is its start, the best point so far: cached, it costs no
     // evaluation, but NLopt counts it.
@@ -422,9 +435,16 @@ TuneResult tune(const Scenario& scenario, const policies::Policy& policy, const 
     // Restart only a run that converged (by its own tolerances) while evaluations remain,
     // from the best point so far with half the step: simplices pinned against a bound
     // and flat treads of the common-random-numbers objective stop local searches early.
+    // A COBYLA run that found no feasible point restarts with the same step and twice
+    // the margin instead, until the margin would pass one whole miss rate.
     const bool converged = code == nlopt::SUCCESS || code == nlopt::XTOL_REACHED || code == nlopt::FTOL_REACHED ||
                            code == nlopt::ROUNDOFF_LIMITED || code == nlopt::MAXEVAL_REACHED;
-    step /= 2.0;
+    const bool stuck_outside = constrained && result.best && !result.trace[*result.best].feasible;
+    if (stuck_outside && 2.0 * margin <= episodes) {
+      margin *= 2.0;
+    } else {
+      step /= 2.0;
+    }
     if (!options.restarts || result.failed() || !converged || !budget_left() || step < options.x_tolerance ||
         !result.best) {
       break;

@@ -31,6 +31,13 @@
 // x_tolerance; max_evaluations bounds the evaluations of all runs together. Every run is
 // in the result; the stopping reason is the last run's.
 //
+// COBYLA and the staircase. The miss rate of a fixed set of episodes is flat between
+// one episode's threshold and the next, and COBYLA's linear model of the constraint,
+// aimed exactly at the cap, lands on the tread it stands on. So COBYLA aims half an
+// episode's worth of miss rate (0.5 / episodes) inside the cap, and a COBYLA run that
+// ends without any feasible point restarts with the same step and twice that margin.
+// The margin steers the search only: feasibility is always judged on the exact cap.
+//
 // Integer parameters are refused: a derivative-free local search over a rounded
 // parameter sees a staircase, and stalls on its treads. Fix them in the policy spec
 // (e.g. "infotaxis:horizon=2") and tune the rest, or run one search per value.
@@ -136,6 +143,7 @@ struct TunePoint {
 struct TuneRun {
   std::vector<double> start;   // parameter values
   double initial_step = 0.0;   // fraction of each range
+  double constraint_margin = 0.0;  // COBYLA's aim inside the cap (tuner.cpp), as a miss rate
   int nlopt_result = 0;
   std::string stop_reason;
   std::size_t evaluations = 0;  // new evaluations (trace points) it made

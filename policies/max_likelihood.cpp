@@ -18,6 +18,34 @@ plume::Move step_toward(const plume::World& world, plume::Site from, plume::Site
   return best;
 }
 
+std::optional<plume::Site> reachable_map_site(const inference::Posterior& posterior, const plume::World& world,
+                                              plume::Site from) {
+  const plume::Site map = posterior.map_site();
+  if (posterior.mass(map) > 0.0 && world.can_reach(map, from)) return map;
+  // The rare case: scan the live cells in storage order, so that ties go to the lowest
+  // (z, y, x) as in map_site().
+  const inference::SiteBox& box = posterior.box();
+  const Eigen::ArrayXd& weights = posterior.weights();
+  const auto& segments = posterior.segments();
+  std::optional<plume::Site> best;
+  double best_weight = 0.0;
+  for (std::size_t r = 0; r < segments.size(); ++r) {
+    const auto row = static_cast<int>(r);
+    const int y = box.lo.y + row % box.rows();
+    const int z = box.lo.z + row / box.rows();
+    const Eigen::Index offset = static_cast<Eigen::Index>(r) * box.width();
+    for (int i = segments[r].lo; i <= segments[r].hi; ++i) {
+      const double w = weights[offset + i];
+      if (w <= best_weight) continue;
+      const plume::Site s{box.lo.x + i, y, z};
+      if (!world.can_reach(s, from)) continue;
+      best = s;
+      best_weight = w;
+    }
+  }
+  return best;
+}
+
 void MaxLikelihoodPolicy::reset(const EpisodeStart& start) {
   if (start.world == nullptr) throw std::invalid_argument("policy 'max-likelihood' was started without a world");
 }
@@ -26,7 +54,9 @@ Decision MaxLikelihoodPolicy::act(const Knowledge& k) {
   if (k.posterior == nullptr || k.world == nullptr) {
     throw std::logic_error("policy 'max-likelihood' acts on the posterior, but none was given");
   }
-  return Decision::go(step_toward(*k.world, k.position, k.posterior->map_site()));
+  const std::optional<plume::Site> target = reachable_map_site(*k.posterior, *k.world, k.position);
+  if (!target) return Decision::go(plume::Move::stay());
+  return Decision::go(step_toward(*k.world, k.position, *target));
 }
 
 }  // namespace olfsearch::policies

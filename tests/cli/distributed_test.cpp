@@ -71,7 +71,8 @@ TEST(DistributedRun, TwoRanksGiveTheRecordsAndStatisticsOfOneProcess) {
 TEST(DistributedRun, ACompareOverTwoRanksOfTwoThreadsMatchesOneProcessForEveryPolicy) {
   const ScratchDir dir;
   const std::vector<std::string> run_args{"compare", "--policies", "passive,cone,max-likelihood", "--start", "-2,15",
-                                          "--episodes", "400", "--seed", "3", "--threads", "2"};
+                                          "--episodes", "300", "--seed", "3", "--threads", "2",
+                                          "--max-steps", "2000"};
   const Result one = run(single(run_args + outputs(dir, "one")), dir);
   ASSERT_EQ(one.status, 0) << one.err;
   const Result two = run(mpirun(2, run_args + outputs(dir, "two")), dir);

@@ -4,7 +4,10 @@
 #include <signal.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -34,18 +37,41 @@ std::vector<std::string> with_outputs(std::vector<std::string> argv, const Scrat
   return argv;
 }
 
+// Counts the lines of a growing file, reading only what was appended since last time.
+class LineCounter {
+ public:
+  explicit LineCounter(std::filesystem::path path) : path_(std::move(path)) {}
+  long count() {
+    std::ifstream in(path_, std::ios::binary);
+    in.seekg(static_cast<std::streamoff>(offset_));
+    char buffer[1 << 16];
+    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+      const auto n = static_cast<std::size_t>(in.gcount());
+      lines_ += std::count(buffer, buffer + n, '\n');
+      offset_ += n;
+    }
+    return lines_;
+  }
+
+ private:
+  std::filesystem::path path_;
+  std::size_t offset_ = 0;
+  long lines_ = 0;
+};
+
 // Starts `argv`, waits until its checkpoint holds at least `records` records, kills it
 // with SIGKILL, and returns how many it held then.
 long kill_after(const std::vector<std::string>& argv, const std::filesystem::path& checkpoint, long records,
                 const ScratchDir& dir) {
   Child child(argv, dir / "killed.out", dir / "killed.err");
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (count_lines(read_file(checkpoint)) < 1 + records) {
+  LineCounter lines(checkpoint);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (lines.count() < 1 + records) {
     if (!child.running() || std::chrono::steady_clock::now() > deadline) {
       ADD_FAILURE() << "the run ended (or stalled) before it could be killed: " << child.err();
       return 0;
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   EXPECT_TRUE(child.running()) << "the run finished before the kill: make it longer";
   child.kill(SIGKILL);
@@ -57,13 +83,13 @@ long kill_after(const std::vector<std::string>& argv, const std::filesystem::pat
 TEST(ResumedRun, AKilledEvaluationResumedWithTheSameCommandEqualsAnUninterruptedOne) {
   const ScratchDir dir;
   const std::string checkpoint = (dir / "run.ckpt").string();
-  // Long enough (a few seconds uninterrupted) that the kill lands mid-way.
-  const std::vector<std::string> command{kBinary,   "evaluate", "--policy",   "max-likelihood", "--start",
-                                         "2,30",    "--seed",   "4",          "--episodes",     "600",
+  // Long enough (about a second of CPU) that the kill lands mid-way.
+  const std::vector<std::string> command{kBinary,   "evaluate", "--policy",     "cone",    "--start",
+                                         "2,50",    "--seed",   "4",            "--episodes", "100000",
                                          "--threads", "2",      "--checkpoint", checkpoint};
   const long stored = kill_after(command, checkpoint, 60, dir);
   ASSERT_GE(stored, 60);
-  ASSERT_LT(stored, 600);
+  ASSERT_LT(stored, 100000);
   // As a crash in the middle of a write would leave it.
   write_file(checkpoint, read_file(checkpoint) + "0\t17\t12345");
 
@@ -71,7 +97,7 @@ TEST(ResumedRun, AKilledEvaluationResumedWithTheSameCommandEqualsAnUninterrupted
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   EXPECT_NE(resumed.err.find("resuming from the checkpoint"), std::string::npos) << resumed.err;
   EXPECT_NE(resumed.err.find("a torn last line discarded"), std::string::npos) << resumed.err;
-  EXPECT_EQ(count_lines(read_file(checkpoint)), 1 + 600);
+  EXPECT_EQ(count_lines(read_file(checkpoint)), 1 + 100000);
 
   std::vector<std::string> plain(command.begin(), command.end() - 2);
   const Result uninterrupted = run(with_outputs(plain, dir, "plain"), dir);
@@ -83,20 +109,20 @@ TEST(ResumedRun, AKilledEvaluationResumedWithTheSameCommandEqualsAnUninterrupted
   // Run once more: the checkpoint is complete, so nothing runs and nothing is appended.
   const Result again = run(with_outputs(command, dir, "again"), dir);
   ASSERT_EQ(again.status, 0) << again.err;
-  EXPECT_EQ(count_lines(read_file(checkpoint)), 1 + 600);
+  EXPECT_EQ(count_lines(read_file(checkpoint)), 1 + 100000);
   EXPECT_EQ(read_file(dir / "again.csv"), read_file(dir / "plain.csv"));
 }
 
 TEST(ResumedRun, AKilledComparisonResumesEveryPolicyFromOneCheckpoint) {
   const ScratchDir dir;
   const std::string checkpoint = (dir / "compare.ckpt").string();
-  const std::vector<std::string> command{kBinary,   "compare", "--policies", "cone,max-likelihood", "--start",
-                                         "-1,30",   "--seed",  "9",          "--episodes",          "400",
+  const std::vector<std::string> command{kBinary,   "compare", "--policies", "cone,pruned:p_c=0.05", "--start",
+                                         "-1,50",   "--seed",  "9",          "--episodes",           "50000",
                                          "--threads", "2",     "--checkpoint", checkpoint};
   // The kill lands after the first policy finished, during the second.
-  const long stored = kill_after(command, checkpoint, 450, dir);
-  ASSERT_GE(stored, 450);
-  ASSERT_LT(stored, 800);
+  const long stored = kill_after(command, checkpoint, 50000 + 50, dir);
+  ASSERT_GE(stored, 50050);
+  ASSERT_LT(stored, 100000);
 
   const Result resumed = run(with_outputs(command, dir, "resumed"), dir);
   ASSERT_EQ(resumed.status, 0) << resumed.err;

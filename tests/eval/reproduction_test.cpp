@@ -124,7 +124,9 @@ TEST_F(ReproductionTest, ConeFigureMarksTheConeWithItsVertexOnTopAndTheRegionIns
     const int y = static_cast<int>(t.number(i, "y"));
     const bool in_cone = t.number(i, "in_cone") == 1.0;
     EXPECT_EQ(in_cone, std::abs(x - 2) <= 30 - y) << x << "," << y;
-    if (t.number(i, "in_parabola") == 1.0) EXPECT_TRUE(in_cone);
+    if (t.number(i, "in_parabola") == 1.0) {
+      EXPECT_TRUE(in_cone);
+    }
     EXPECT_EQ(t.number(i, "p_c"), 0.05);
     if (in_cone) {
       ++cone;

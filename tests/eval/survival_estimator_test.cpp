@@ -182,11 +182,20 @@ TEST(CombinedZ, CountsCombinedStandardErrors) {
 }
 
 // The variance-reduced estimates against the plain ones on the same scenario and seed:
-// both estimate E[min(T, Tmax)] and P(T > Tmax), so they agree within z combined
-// standard errors, z the two-sided normal quantile at alpha = 1e-3 (a correct pair fails
-// one comparison with probability at most 1e-3; rollout i and episode i share their first
-// contact, which correlates them positively and only makes the test conservative).
+// both estimate E[min(T, Tmax)], P(T > Tmax) and E[T | T <= Tmax], so they agree within z
+// combined standard errors, z the two-sided normal quantile at alpha = 1e-3 (a correct
+// pair fails one comparison with probability at most 1e-3; rollout i and episode i share
+// their first contact, which correlates them positively and only makes the test
+// conservative).
 constexpr double kAlpha = 1e-3;
+
+MeanEstimate fraction(const std::vector<EpisodeRecord>& records, bool (*counts)(const EpisodeRecord&)) {
+  MeanEstimate m;
+  m.count = records.size();
+  for (const EpisodeRecord& r : records) m.mean += counts(r) ? 1.0 / static_cast<double>(records.size()) : 0.0;
+  m.standard_error = std::sqrt(m.mean * (1.0 - m.mean) / static_cast<double>(records.size() - 1));
+  return m;
+}
 
 void expect_agreement(const Scenario& s, const std::string& spec, std::uint64_t n) {
   const auto policy = policies::builtin_registry().create(spec);
@@ -200,27 +209,39 @@ void expect_agreement(const Scenario& s, const std::string& spec, std::uint64_t 
   const RolloutSummary vr = summarise_rollouts(run_rollouts(s, *policy, n, ro));
   ASSERT_EQ(vr.errors, 0u);
   const double z = olfsearch::testing::z_quantile(kAlpha);
+
   const MeanEstimate steps = censored_mean(plain.records);
   EXPECT_LE(combined_z(vr.mean_steps, steps), z)
-      << spec << ": variance-reduced " << vr.mean_steps.mean << " +- " << vr.mean_steps.standard_error
-      << ", plain " << steps.mean << " +- " << steps.standard_error;
-  // The plain miss probability, as a mean of 0/1 values, with its standard error.
-  std::vector<double> missed;
-  for (const EpisodeRecord& r : plain.records) missed.push_back(r.status == EpisodeStatus::found ? 0.0 : 1.0);
-  MeanEstimate miss;
-  miss.mean = 0.0;
-  for (double v : missed) miss.mean += v / static_cast<double>(missed.size());
-  miss.standard_error = std::sqrt(miss.mean * (1.0 - miss.mean) / static_cast<double>(missed.size() - 1));
-  const double zq = combined_z(vr.p_not_found, miss);
-  if (!std::isnan(zq)) EXPECT_LE(zq, z) << spec << ": P(not found) " << vr.p_not_found.mean << " vs " << miss.mean;
-  // What the estimator is for: a smaller standard error than the plain mean's.
-  EXPECT_LT(vr.mean_steps.standard_error, steps.standard_error) << spec;
+      << spec << ": E[min(T, Tmax)] variance-reduced " << vr.mean_steps.mean << " +- "
+      << vr.mean_steps.standard_error << ", plain " << steps.mean << " +- " << steps.standard_error;
+
+  const MeanEstimate missed = fraction(plain.records, [](const EpisodeRecord& r) { return !r.found(); });
+  const double zq = combined_z(vr.p_not_found, missed);
+  if (!std::isnan(zq)) {
+    EXPECT_LE(zq, z) << spec << ": P(not found) " << vr.p_not_found.mean << " vs " << missed.mean;
+  }
+
+  std::vector<double> found;
+  for (const EpisodeRecord& r : plain.records) {
+    if (r.found()) found.push_back(static_cast<double>(r.steps));
+  }
+  MeanEstimate found_mean;
+  for (double t : found) found_mean.mean += t / static_cast<double>(found.size());
+  double ss = 0.0;
+  for (double t : found) ss += (t - found_mean.mean) * (t - found_mean.mean);
+  found_mean.standard_error = std::sqrt(ss / static_cast<double>(found.size() - 1) / static_cast<double>(found.size()));
+  EXPECT_LE(combined_z(vr.found_mean, found_mean), z)
+      << spec << ": E[T | found] variance-reduced " << vr.found_mean.mean << " +- " << vr.found_mean.standard_error
+      << ", plain " << found_mean.mean << " +- " << found_mean.standard_error;
+  // What the estimator is for: the mean search time with a smaller standard error.
+  EXPECT_LT(vr.found_mean.standard_error, found_mean.standard_error) << spec;
 }
 
 TEST(VarianceReducedMean, AgreesWithThePlainMeanOnTheOneDimensionalBenchmark) {
   IsotropicScenarioConfig c;
   c.model.dims = 1;
   c.model.lambda = 2.0;
+  c.max_steps = 1000;
   expect_agreement(make_isotropic_scenario(c), "infotaxis", 2000);
 }
 

@@ -129,6 +129,18 @@ std::set<std::uint64_t> seeds_of(const std::vector<EpisodeRecord>& records) {
   return seeds;
 }
 
+// The trace and the runs, printed with a failing check.
+std::string trace_text(const TuneResult& r) {
+  std::ostringstream t;
+  print_trace_header(t, r.options);
+  for (const TunePoint& p : r.trace) print_trace_row(t, r.options, p);
+  for (const TuneRun& run : r.runs) {
+    t << "run: step " << run.initial_step << ", margin " << run.constraint_margin << ", " << run.evaluations
+      << " evaluations, " << run.stop_reason << "\n";
+  }
+  return t.str();
+}
+
 class EveryAlgorithm : public ::testing::TestWithParam<TuneAlgorithm> {};
 
 // Tolerance. With common random numbers the objective the search sees is a step function
@@ -149,6 +161,7 @@ TEST_P(EveryAlgorithm, FindsTheKnownMinimiserOfOneParameter) {
   o.episodes = kWaitEpisodes;
   o.max_evaluations = 60;
   const TuneResult r = tune(axis_scenario(), policy, o);
+  SCOPED_TRACE(trace_text(r));
   ASSERT_FALSE(r.failed()) << r.error;
   ASSERT_TRUE(r.best.has_value());
   EXPECT_NEAR(r.best_point()->values[0], WaitThenWalk::kBest1, kWaitTolerance) << "stop: " << r.stop_reason;
@@ -167,6 +180,7 @@ TEST_P(EveryAlgorithm, FindsTheKnownMinimiserOfTwoParameters) {
   o.episodes = kWaitEpisodes;
   o.max_evaluations = 150;
   const TuneResult r = tune(axis_scenario(), policy, o);
+  SCOPED_TRACE(trace_text(r));
   ASSERT_FALSE(r.failed()) << r.error;
   ASSERT_TRUE(r.best.has_value());
   // The same flat-region argument in two dimensions: g < 1 - max u within the same radius.
@@ -191,6 +205,7 @@ TEST_P(EveryAlgorithm, StopsAtTheMissRateCap) {
   o.max_evaluations = 60;
   o.max_miss = 0.2;
   const TuneResult r = tune(axis_scenario(), policy, o);
+  SCOPED_TRACE(trace_text(r));
   ASSERT_FALSE(r.failed()) << r.error;
   ASSERT_TRUE(r.best.has_value());
   EXPECT_EQ(r.constraint, GetParam() == TuneAlgorithm::cobyla ? "constraint" : "penalty");
@@ -203,11 +218,6 @@ TEST_P(EveryAlgorithm, StopsAtTheMissRateCap) {
   EXPECT_LT(r.best_point()->values[0], boundary);
   EXPECT_LE(r.trace.size(), 60U);
   EXPECT_NEAR(r.best_point()->values[0], boundary, 0.02) << "stop: " << r.stop_reason;
-  if (::testing::Test::HasFailure()) {
-    std::ostringstream t;
-    for (const TunePoint& p : r.trace) print_trace_row(t, o, p);
-    ADD_FAILURE() << t.str();
-  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Tuner, EveryAlgorithm, ::testing::ValuesIn(kAllAlgorithms),
@@ -222,6 +232,7 @@ TEST(Tuner, HoldsTheCapOnTheUpperBoundWhenAskedTo) {
     o.max_miss = 0.2;
     o.cap_on = CapOn::upper95;
     const TuneResult r = tune(axis_scenario(), policy, o);
+    SCOPED_TRACE(trace_text(r));
     ASSERT_TRUE(r.best.has_value());
     EXPECT_TRUE(r.feasible) << to_string(a);
     EXPECT_LE(r.best_point()->estimate.miss_rate_ci.hi, 0.2) << to_string(a);

@@ -148,10 +148,30 @@ TEST_P(PolicyConformance, TheSameSeedGivesTheSameTrajectory) {
 
 // The largest miss rate each policy that may miss is allowed from (0, 3), and why.
 // Policies absent here must never miss from there.
+//
+// The posterior policies miss by being stranded: the prior spans 2 y0 = 6 rows upwind of
+// the contact's origin, 4 of them beyond the source's row, and a searcher that follows
+// the posterior's mass there passes the source. Their allowances are the rates measured
+// over 1000 episodes (seed 3: max-likelihood and most-likely 0.118, infotaxis and greedy
+// 0.187, thompson 0.453, voting 0.570) plus five of their standard errors, so the check
+// catches a policy that stops finding the source, not the modelling choice.
 const std::map<std::string, double>& miss_allowances() {
   static const std::map<std::string, double> allowances{
       // A random walk strands itself upwind of the source's row about as often as not.
       {"random-walk", 0.9},
+      // The heuristics of the isotropic benchmark know nothing of the lattice's one-way
+      // rule: they step upwind past the source's row (measured 200 episodes: greedy 0.19,
+      // most-likely 0.13, Thompson sampling 0.47, voting 0.58).
+      {"greedy", 0.3},
+      {"most-likely", 0.25},
+      {"thompson", 0.6},
+      {"voting", 0.7},
+      {"max-likelihood", 0.17},
+      {"most-likely", 0.17},
+      {"infotaxis", 0.25},
+      {"greedy", 0.25},
+      {"thompson", 0.53},
+      {"voting", 0.65},
   };
   return allowances;
 }
@@ -235,8 +255,10 @@ TEST_P(PolicyConformance, TheSameSeedGivesTheSameIsotropicTrajectory) {
 const std::map<std::string, double>& isotropic_miss_allowances() {
   static const std::map<std::string, double> allowances{
       // It steps to the likeliest neighbour; once both neighbours have been visited (mass
-      // 0) the tie-break sends it to and fro for good.
-      {"greedy", 0.9},
+      // 0) the tie-break sends it to and fro for good (measured: 0.54).
+      {"greedy", 0.7},
+      // 1000 steps is about the time a random walk takes to cover 33 cells (measured: 0.005).
+      {"random-walk", 0.05},
   };
   return allowances;
 }

@@ -1,5 +1,7 @@
 #include "policies/max_likelihood.hpp"
 
+#include <algorithm>
+#include <optional>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -56,6 +58,34 @@ TEST(MaxLikelihoodPolicy, StepsTowardThePosteriorsMostProbableSource) {
   EXPECT_EQ(k.position + ml.act(k).move, k.position + step_toward(world, k.position, map));
   k.posterior = nullptr;
   EXPECT_THROW(ml.act(k), std::logic_error);
+}
+
+TEST(ReachableMapSite, IsTheMostProbableSiteTheSearcherCanStillReach) {
+  const plume::LatticeWorld world({}, {0, 30});
+  const auto likelihood = inference::make_lattice_likelihood("gauss", world.params(), 61);
+  const inference::Posterior posterior =
+      inference::lattice_prior(likelihood, {0, 30}, plume::Observation::lattice_hit(0), 60);
+  // From the start the MAP itself is reachable.
+  EXPECT_EQ(reachable_map_site(posterior, world, {0, 30}), posterior.map_site());
+  // From row 10 the MAP (next to the contact, near row 29) lies downwind: the target is
+  // the most probable site of rows y <= 10, the first in storage order among equals.
+  const Site from{0, 10};
+  ASSERT_GT(posterior.map_site().y, from.y);
+  std::optional<Site> best;
+  double best_mass = 0.0;
+  const inference::SiteBox box = posterior.box();
+  for (int y = box.lo.y; y <= std::min(box.hi.y, from.y); ++y) {
+    for (int x = box.lo.x; x <= box.hi.x; ++x) {
+      if (posterior.mass({x, y}) > best_mass) {
+        best_mass = posterior.mass({x, y});
+        best = Site{x, y};
+      }
+    }
+  }
+  ASSERT_TRUE(best);
+  EXPECT_EQ(reachable_map_site(posterior, world, from), best);
+  // Upwind of every candidate there is nothing left to reach.
+  EXPECT_FALSE(reachable_map_site(posterior, world, {0, box.lo.y - 1}));
 }
 
 }  // namespace
