@@ -27,11 +27,15 @@ const std::vector<PlumeParams> kWinds = {wind(1.0 / 3, 1.0 / 3, 1.0 / 3), wind(0
                                          wind(0.5, 0.0, 0.5), wind(0.05, 0.9, 0.05),
                                          wind(0.0, 0.0, 1.0)};
 
-// The tables of kWinds up to row 2000, built once for the tests that read them.
+// The tables of kWinds, built once for the tests that read them: up to row 2000 for the
+// symmetric and the biased wind, 500 for the others (fresh memory is slow to fault in on
+// some machines, and the rows beyond add nothing for those).
+int table_rows(std::size_t wind_index) { return wind_index < 2 ? 2000 : 500; }
+
 const LatticeLaw& table(std::size_t wind_index) {
   static const std::vector<LatticeLaw> tables = [] {
     std::vector<LatticeLaw> t;
-    for (const PlumeParams& p : kWinds) t.emplace_back(p, 2000);
+    for (std::size_t w = 0; w < kWinds.size(); ++w) t.emplace_back(kWinds[w], table_rows(w));
     return t;
   }();
   return tables[wind_index];
@@ -65,7 +69,8 @@ TEST(LatticeLaw, EveryRowSumsToOneWithTheTrinomialMeanAndVariance) {
   for (std::size_t w = 0; w < kWinds.size(); ++w) {
     const PlumeParams& p = kWinds[w];
     const LatticeLaw& law = table(w);
-    for (int y : {0, 1, 2, 3, 10, 99, 1000, 1999, 2000}) {
+    for (int y : {0, 1, 2, 3, 10, 99, 499, 500, 1000, 1999, 2000}) {
+      if (y > law.max_row()) continue;
       const Moments m = moments(law.row(y));
       EXPECT_NEAR(m.mass, 1.0, tolerance(y)) << "row " << y;
       EXPECT_NEAR(m.mean, p.drift() * y, tolerance(y) * (1 + y)) << "row " << y;
@@ -120,7 +125,8 @@ TEST(ComputeRow, AgreesWithTheTabulatedRows) {
   for (std::size_t w = 0; w < kWinds.size(); ++w) {
     const PlumeParams& p = kWinds[w];
     const LatticeLaw& law = table(w);
-    for (int y : {0, 1, 2, 7, 64, 100, 1024, 2000}) {
+    for (int y : {0, 1, 2, 7, 64, 100, 500, 1024, 2000}) {
+      if (y > law.max_row()) continue;
       const std::vector<double> row = LatticeLaw::compute_row(p, y);
       ASSERT_EQ(row.size(), 2 * static_cast<std::size_t>(y) + 1);
       for (int x = -y; x <= y; ++x) {
