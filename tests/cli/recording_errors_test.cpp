@@ -55,7 +55,9 @@ TEST(RecordingErrors, ACheckpointOfAnotherConfigurationIsOneLineAndStatus2) {
   expect_usage_error(run(evaluate({"--checkpoint", checkpoint, "--seed", "2"}), dir),
                      "was made by a different configuration (runs/0/seed is 1 in the checkpoint, 2 now)");
   // The thread count is no part of the configuration: the same run resumes with any.
-  const Result again = run(evaluate({"--checkpoint", checkpoint, "--seed", "1", "--threads", "2"}), dir);
+  std::vector<std::string> two_threads = evaluate({"--checkpoint", checkpoint, "--seed", "1"});
+  two_threads[9] = "2";  // the value of --threads
+  const Result again = run(two_threads, dir);
   EXPECT_EQ(again.status, 0) << again.err;
 }
 
