@@ -396,7 +396,7 @@ TuneResult tune(const Scenario& scenario, const policies::Policy& policy, const 
   double margin = 0.5;  // COBYLA's, in episodes: half of one
   while (true) {
     TuneRun run;
-    run.start = unit_values(options.ranges, u);
+    run.start = result.runs.empty() ? result.initial : unit_values(options.ranges, u);
     run.initial_step = step;
     run.constraint_margin = constrained ? margin / episodes : 0.0;
     search.set_margin(run.constraint_margin);
@@ -436,13 +436,16 @@ TuneResult tune(const Scenario& scenario, const policies::Policy& policy, const 
     // from the best point so far with half the step: simplices pinned against a bound
     // and flat treads of the common-random-numbers objective stop local searches early.
     // A COBYLA run that found no feasible point restarts with the same step and twice
-    // the margin instead, until the margin would pass one whole miss rate.
+    // the margin instead, until the margin would pass one whole miss rate. A run that
+    // NLopt stopped at maxeval while the budget is not spent (its calls at points already
+    // evaluated cost nothing but count) was still going: it goes on with the same step.
     const bool converged = code == nlopt::SUCCESS || code == nlopt::XTOL_REACHED || code == nlopt::FTOL_REACHED ||
                            code == nlopt::ROUNDOFF_LIMITED || code == nlopt::MAXEVAL_REACHED;
     const bool stuck_outside = constrained && result.best && !result.trace[*result.best].feasible;
+    const bool cut_short = code == nlopt::MAXEVAL_REACHED && run.evaluations > 0;
     if (stuck_outside && 2.0 * margin <= episodes) {
       margin *= 2.0;
-    } else {
+    } else if (!cut_short) {
       step /= 2.0;
     }
     if (!options.restarts || result.failed() || !converged || !budget_left() || step < options.x_tolerance ||

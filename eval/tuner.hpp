@@ -28,8 +28,10 @@
 // fine staircase whose treads look flat to a small simplex or trust region. So a run
 // that converged (by its own tolerances) while evaluations remain is restarted from the
 // best point so far with half the previous initial step, until the step falls below
-// x_tolerance; max_evaluations bounds the evaluations of all runs together. Every run is
-// in the result; the stopping reason is the last run's.
+// x_tolerance; max_evaluations bounds the evaluations of all runs together (NLopt also
+// counts its calls at points already evaluated, which cost nothing here: a run it stops
+// at maxeval before the budget is spent goes on from its best point with the same step).
+// Every run is in the result; the stopping reason is the last run's.
 //
 // COBYLA and the staircase. The miss rate of a fixed set of episodes is flat between
 // one episode's threshold and the next, and COBYLA's linear model of the constraint,

@@ -26,3 +26,5 @@ if(Python3_Interpreter_FOUND)
 endif()
 # Bad input gets status 2 and one line; evaluate, compare, trajectory and policies work.
 olfsearch_cli_test(cli_test SOURCES cli_test.cpp)
+# `olfsearch tune`: bad input, the report and the trace, an infeasible cap.
+olfsearch_cli_test(cli_tune_test SOURCES tune_test.cpp)

@@ -265,9 +265,12 @@ TEST(Tuner, RestartsARunThatConvergedWhileEvaluationsRemain) {
   std::size_t evaluations = 0;
   for (const TuneRun& run : restarted.runs) evaluations += run.evaluations;
   EXPECT_EQ(evaluations, restarted.trace.size());
-  // Each restart starts from the best point so far, with half the step before it.
+  // Each restart starts from the best point so far, with half the step of a run that
+  // converged (the same step after a run NLopt cut short at maxeval).
   for (std::size_t i = 1; i < restarted.runs.size(); ++i) {
-    EXPECT_DOUBLE_EQ(restarted.runs[i].initial_step, restarted.runs[i - 1].initial_step / 2.0);
+    const TuneRun& before = restarted.runs[i - 1];
+    const double factor = before.stop_reason == "maxeval_reached" ? 1.0 : 0.5;
+    EXPECT_DOUBLE_EQ(restarted.runs[i].initial_step, before.initial_step * factor);
   }
   EXPECT_LT(restarted.best_point()->estimate.statistic, once.best_point()->estimate.statistic);
 }
