@@ -195,7 +195,7 @@ ReproductionPlan ReproductionPlan::quick() {
       study("max-likelihood", {25, 50, 100}, {100, 60, 30}, 5000, kPosteriorNote),
       study("infotaxis", {25, 50, 100}, {60, 30, 12}, 5000, kPosteriorNote),
   };
-  p.expected_minutes = 2.0;
+  p.expected_minutes = 1.0;  // measured: 17 s of experiments, 11 s of figures
   return p;
 }
 
@@ -211,13 +211,13 @@ ReproductionPlan ReproductionPlan::full() {
   p.tradeoff.p_c = {0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2};
   const std::vector<int> far = {25, 50, 100, 200, 400, 800, 1600, 3200};
   p.scaling.studies = {
-      study("passive", far, {2000}, 10000000),
+      study("passive", far, {4000}, 10000000),
       study("cone", far, {10000}, 1000000),
       study("pruned", far, {10000}, 1000000),
-      study("max-likelihood", {25, 50, 100, 200}, {400, 200, 100, 60}, 10000, kPosteriorNote),
-      study("infotaxis", {25, 50, 100, 200}, {300, 150, 60, 20}, 10000, kPosteriorNote),
+      study("max-likelihood", {25, 50, 100, 200}, {400, 400, 200, 100}, 10000, kPosteriorNote),
+      study("infotaxis", {25, 50, 100, 200}, {400, 200, 100, 30}, 10000, kPosteriorNote),
   };
-  p.expected_minutes = 30.0;
+  p.expected_minutes = 20.0;  // measured: 17 minutes of experiments, 1 of figures
   return p;
 }
 

@@ -62,9 +62,12 @@ ExperimentResult tradeoff_figure(const TradeoffFigureOptions& options, const Exp
                   100.0 * se, s.miss_rate, s.miss_rate_ci.lo, s.miss_rate_ci.hi);
     const bool faster = gain > 2.0 * se;
     const bool misses = s.miss_rate_ci.lo > 0.0;
+    // "Small": a miss in twenty episodes at most, our reading of the paper's word.
+    const bool small = s.miss_rate <= 0.05;
     r.findings.push_back({"pruned at p_c = " + csv_number(options.p_c[i]) + ": faster than cone, at a small miss rate",
                           "\"diminishes the search time at the expense of a small probability to lose the plume\"", text,
-                          faster && misses ? "yes"
+                          faster && misses && small ? "yes"
+                          : faster && misses        ? "faster, but the miss rate is not small"
                           : faster         ? "faster; no miss measured"
                           : misses         ? "no: misses without a measurable gain"
                                            : "no measurable gain, no miss measured"});

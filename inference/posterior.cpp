@@ -110,14 +110,14 @@ double scale_and_sum(double* w, double c, Eigen::Index n) {
 }
 
 // Rows are short streams (a few KB) starting at scattered addresses, and the hardware
-// prefetcher needs a few misses to lock on to each one. Asking for the first kilobyte of
+// prefetcher needs a few misses to lock on to each one. Asking for the first 2 KB of
 // the next row while this one streams hides most of that latency. Posteriors that stay in
 // the L2 cache (below about a megabyte of weights) have no such latency to hide.
 constexpr Eigen::Index kPrefetchAbove = (1 << 20) / sizeof(double);
 
 void prefetch_start(const double* p, Eigen::Index n) {
   constexpr Eigen::Index kLine = 64 / sizeof(double);
-  const Eigen::Index end = std::min<Eigen::Index>(n, 16 * kLine);
+  const Eigen::Index end = std::min<Eigen::Index>(n, 32 * kLine);
   for (Eigen::Index i = 0; i < end; i += kLine) __builtin_prefetch(p + i);
 }
 
@@ -434,9 +434,7 @@ double Posterior::entropy_nats() const {
   return std::clamp(h, 0.0, std::log(static_cast<double>(live)));
 }
 
-double Posterior::entropy_bits() const {
-  return entropy_nats() / std::numbers::ln2;
-}
+double Posterior::entropy_bits() const { return entropy_nats() / std::numbers::ln2; }
 
 double Posterior::mass(plume::Site s) const {
   if (!box_.contains(s)) return 0.0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <stdexcept>
 
 namespace olfsearch::policies {
@@ -55,7 +56,8 @@ double InfotaxisPolicy::best_value(const BeliefView& b, plume::Site from, int de
                                    std::vector<Scored>* scores, std::size_t* chosen) {
   const auto moves = world_->moves();
   const std::size_t level = static_cast<std::size_t>(depth - 1);
-  if (looks_.size() <= level) looks_.resize(level + 1);
+  // Level l's looks are looks_[l * moves .. (l + 1) * moves), taken in one pass.
+  if (looks_.size() < (level + 1) * moves.size()) looks_.resize((level + 1) * moves.size());
   if (scratch_.size() < level) scratch_.resize(level);
 
   const BeliefTotals t = totals(b);
@@ -63,10 +65,16 @@ double InfotaxisPolicy::best_value(const BeliefView& b, plume::Site from, int de
   std::vector<Scored>& out = scores != nullptr ? *scores : local;
   out.clear();
 
-  for (const plume::Move m : moves) {
-    const plume::Site dest = world_->apply(from, m);
-    MoveLook& look = looks_[level];
-    look_at(b, t, dest, look);
+  std::vector<plume::Site> destinations;
+  destinations.reserve(moves.size());
+  for (const plume::Move m : moves) destinations.push_back(world_->apply(from, m));
+  look_at(b, t, destinations, std::span<MoveLook>(looks_.data() + level * moves.size(), moves.size()));
+
+  for (std::size_t move = 0; move < moves.size(); ++move) {
+    const plume::Move m = moves[move];
+    const plume::Site dest = destinations[move];
+    // Re-read after every deeper level: growing looks_ there moves it.
+    MoveLook& look = looks_[level * moves.size() + move];
 
     Scored x{m, dest, 0.0, look.expected_entropy, 0.0, true};
     double cost = look.expected_entropy;
@@ -81,7 +89,7 @@ double InfotaxisPolicy::best_value(const BeliefView& b, plume::Site from, int de
     if (depth > 1 && s.discount > 0.0) {
       // The rest of the tree: for every outcome at dest, the best value from there.
       double rest = 0.0;
-      const std::vector<double> p_outcome = look.p_outcome;  // looks_[level] is reused below
+      const std::vector<double> p_outcome = look.p_outcome;  // looks_ may grow below
       for (int k = 0; k < static_cast<int>(p_outcome.size()); ++k) {
         const double p = p_outcome[static_cast<std::size_t>(k)];
         if (p <= 0.0) continue;

@@ -2,6 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -19,6 +24,55 @@ struct RowGeometry {
 RowGeometry row_site(const inference::SiteBox& box, std::size_t r) {
   const auto rows = static_cast<std::size_t>(box.rows());
   return {box.lo.y + static_cast<int>(r % rows), box.lo.z + static_cast<int>(r / rows)};
+}
+
+// The hot sums run in kLanes independent partial sums (an Eigen fixed-size block, which
+// it maps onto vector registers): one running sum would make every add wait for the
+// previous one, and the loop would run at the adder's latency instead of its
+// throughput. Lane j sums the entries j, j + kLanes, ...; the lanes are added at the end
+// in a fixed order, so the result does not depend on the machine's vector width.
+constexpr Eigen::Index kLanes = 8;
+using Lanes = Eigen::Array<double, kLanes, 1>;
+using LaneRun = Eigen::Map<const Lanes>;
+using Sums = std::pair<double, double>;
+
+// sum w and sum w lw.
+Sums weight_sums(const double* w, const double* lw, Eigen::Index n) {
+  Lanes s0 = Lanes::Zero();
+  Lanes s1 = Lanes::Zero();
+  Eigen::Index i = 0;
+  for (; i + kLanes <= n; i += kLanes) {
+    const LaneRun wi(w + i);
+    s0 += wi;
+    s1 += wi * LaneRun(lw + i);
+  }
+  double t0 = s0.sum();
+  double t1 = s1.sum();
+  for (; i < n; ++i) {
+    t0 += w[i];
+    t1 += w[i] * lw[i];
+  }
+  return {t0, t1};
+}
+
+// sum w L and sum w L (lw + log L) in one pass, so that each table entry is read once.
+Sums outcome_sums(const double* w, const double* lw, const double* like, const double* log_like, Eigen::Index n) {
+  Lanes s0 = Lanes::Zero();
+  Lanes s1 = Lanes::Zero();
+  Eigen::Index i = 0;
+  for (; i + kLanes <= n; i += kLanes) {
+    const Lanes wl = LaneRun(w + i) * LaneRun(like + i);
+    s0 += wl;
+    s1 += wl * (LaneRun(lw + i) + LaneRun(log_like + i));
+  }
+  double t0 = s0.sum();
+  double t1 = s1.sum();
+  for (; i < n; ++i) {
+    const double wl = w[i] * like[i];
+    t0 += wl;
+    t1 += wl * (lw[i] + log_like[i]);
+  }
+  return {t0, t1};
 }
 
 }  // namespace
@@ -44,52 +98,29 @@ BeliefTotals totals(const BeliefView& b) {
   return t;
 }
 
-void look_at(const BeliefView& b, const BeliefTotals& t, plume::Site dest, MoveLook& out) {
+namespace {
+
+// The raw sums of one destination, gathered row by row.
+struct RawLook {
+  double w_in = 0.0;    // sum w over the cells whose tables were read
+  double wlw_in = 0.0;  // sum w log w over the same cells
+};
+
+// The row-by-row part of a look is done; add what the cells outside the tables, and the
+// destination's own cell, contribute, and turn raw sums into probabilities and entropies.
+// On entry out.p_outcome[k] holds sum w L_k and out.entropy_after[k] sum w L_k (lw + log L_k)
+// over the table cells.
+void finish_look(const BeliefView& b, const BeliefTotals& t, plume::Site dest, const RawLook& raw, MoveLook& out) {
   const auto& box = b.shape->box();
   const auto& lik = b.shape->likelihood();
-  const auto& tbox = lik.box();
   const int outcomes = lik.outcome_count();
   const auto width = static_cast<std::size_t>(box.width());
-
-  out.p_outcome.assign(static_cast<std::size_t>(outcomes), 0.0);
-  out.entropy_after.assign(static_cast<std::size_t>(outcomes), 0.0);
-  // Raw sums over the cells where the tables are read; outcome k's go in p_outcome[k]
-  // (sum w L) and entropy_after[k] (sum w L (log w + log L)) until the end.
   auto& a = out.p_outcome;
   auto& bsum = out.entropy_after;
-  double w_in = 0.0;
-  double wlw_in = 0.0;
-
-  const auto& segments = *b.segments;
-  for (std::size_t r = 0; r < segments.size(); ++r) {
-    const auto seg = segments[r];
-    if (seg.hi < seg.lo) continue;
-    const auto row = row_site(box, r);
-    const int ey = row.y - dest.y;
-    const int ez = row.z - dest.z;
-    if (ey < tbox.lo.y || ey > tbox.hi.y || ez < tbox.lo.z || ez > tbox.hi.z) continue;
-    // Columns i whose e.x = box.lo.x + i - dest.x lies inside the table's x range.
-    const int i_lo = std::max(seg.lo, tbox.lo.x + dest.x - box.lo.x);
-    const int i_hi = std::min(seg.hi, tbox.hi.x + dest.x - box.lo.x);
-    if (i_hi < i_lo) continue;
-    const auto n = static_cast<Eigen::Index>(i_hi - i_lo + 1);
-    const auto cell = r * width + static_cast<std::size_t>(i_lo);
-    const auto entry = static_cast<std::ptrdiff_t>(box.lo.x + i_lo - dest.x - tbox.lo.x);
-    const ConstSegment w(b.weights + cell, n);
-    const ConstSegment lw(b.log_weights + cell, n);
-    w_in += w.sum();
-    wlw_in += (w * lw).sum();
-    for (int k = 0; k < outcomes; ++k) {
-      const ConstSegment like(lik.row(k, ey, ez) + entry, n);
-      const ConstSegment log_like(lik.log_row(k, ey, ez) + entry, n);
-      a[static_cast<std::size_t>(k)] += (w * like).sum();
-      bsum[static_cast<std::size_t>(k)] += (w * like * (lw + log_like)).sum();
-    }
-  }
 
   // Cells where no table was read see every outcome at its outside probability.
-  const double w_out = t.weight - w_in;
-  const double wlw_out = t.weight_log_weight - wlw_in;
+  const double w_out = t.weight - raw.w_in;
+  const double wlw_out = t.weight_log_weight - raw.wlw_in;
   for (int k = 0; k < outcomes; ++k) {
     const double q = lik.outside(k);
     if (q > 0.0) {
@@ -99,6 +130,7 @@ void look_at(const BeliefView& b, const BeliefTotals& t, plume::Site dest, MoveL
   }
 
   // The destination itself holds the source with probability p_found; it emits no outcome.
+  const auto& segments = *b.segments;
   double w_dest = 0.0;
   if (box.contains(dest)) {
     const auto r = b.shape->row_index(dest.y, dest.z);
@@ -131,6 +163,69 @@ void look_at(const BeliefView& b, const BeliefTotals& t, plume::Site dest, MoveL
     bsum[ku] = p > 0.0 ? std::max(0.0, std::log(p) - plogp / p) : 0.0;
     out.expected_entropy += p * bsum[ku];
   }
+}
+
+}  // namespace
+
+void look_at(const BeliefView& b, const BeliefTotals& t, std::span<const plume::Site> destinations,
+             std::span<MoveLook> out) {
+  if (destinations.size() != out.size()) {
+    throw std::invalid_argument("look_at: " + std::to_string(destinations.size()) + " destinations but " +
+                                std::to_string(out.size()) + " looks");
+  }
+  const auto& box = b.shape->box();
+  const auto& lik = b.shape->likelihood();
+  const auto& tbox = lik.box();
+  const int outcomes = lik.outcome_count();
+  const auto width = static_cast<std::size_t>(box.width());
+
+  // Raw sums over the cells where the tables are read; outcome k's go in p_outcome[k]
+  // (sum w L) and entropy_after[k] (sum w L (log w + log L)) until finish_look().
+  std::vector<RawLook> raw(destinations.size());
+  for (MoveLook& look : out) {
+    look.p_outcome.assign(static_cast<std::size_t>(outcomes), 0.0);
+    look.entropy_after.assign(static_cast<std::size_t>(outcomes), 0.0);
+  }
+
+  // One destination after the other, each a pass over the live rows: the tables are
+  // then read in order, which the prefetcher follows (rows outside and destinations
+  // inside measured no faster: the weights stay in cache either way).
+  const auto& segments = *b.segments;
+  for (std::size_t j = 0; j < destinations.size(); ++j) {
+    const plume::Site dest = destinations[j];
+    auto& a = out[j].p_outcome;
+    auto& bsum = out[j].entropy_after;
+    for (std::size_t r = 0; r < segments.size(); ++r) {
+      const auto seg = segments[r];
+      if (seg.hi < seg.lo) continue;
+      const auto row = row_site(box, r);
+      const int ey = row.y - dest.y;
+      const int ez = row.z - dest.z;
+      if (ey < tbox.lo.y || ey > tbox.hi.y || ez < tbox.lo.z || ez > tbox.hi.z) continue;
+      // Columns i whose e.x = box.lo.x + i - dest.x lies inside the table's x range.
+      const int i_lo = std::max(seg.lo, tbox.lo.x + dest.x - box.lo.x);
+      const int i_hi = std::min(seg.hi, tbox.hi.x + dest.x - box.lo.x);
+      if (i_hi < i_lo) continue;
+      const auto n = static_cast<Eigen::Index>(i_hi - i_lo + 1);
+      const auto cell = r * width + static_cast<std::size_t>(i_lo);
+      const auto entry = static_cast<std::ptrdiff_t>(box.lo.x + i_lo - dest.x - tbox.lo.x);
+      const double* w = b.weights + cell;
+      const double* lw = b.log_weights + cell;
+      const Sums in = weight_sums(w, lw, n);
+      raw[j].w_in += in.first;
+      raw[j].wlw_in += in.second;
+      for (int k = 0; k < outcomes; ++k) {
+        const Sums o = outcome_sums(w, lw, lik.row(k, ey, ez) + entry, lik.log_row(k, ey, ez) + entry, n);
+        a[static_cast<std::size_t>(k)] += o.first;
+        bsum[static_cast<std::size_t>(k)] += o.second;
+      }
+    }
+  }
+  for (std::size_t j = 0; j < destinations.size(); ++j) finish_look(b, t, destinations[j], raw[j], out[j]);
+}
+
+void look_at(const BeliefView& b, const BeliefTotals& t, plume::Site dest, MoveLook& out) {
+  look_at(b, t, std::span<const plume::Site>(&dest, 1), std::span<MoveLook>(&out, 1));
 }
 
 double stranded_mass(const BeliefView& b, const plume::World& world, plume::Site destination) {

@@ -14,6 +14,7 @@
 // pi log pi there, which come from the totals once per decision. So each destination
 // costs one pass over the live cells inside the cone below it.
 
+#include <span>
 #include <vector>
 
 #include "inference/posterior.hpp"
@@ -53,6 +54,11 @@ struct MoveLook {
 // The look at destination r' (which may lie outside the posterior's box), written into
 // `out` so that a planner reuses its storage from one move to the next.
 void look_at(const BeliefView& b, const BeliefTotals& t, plume::Site destination, MoveLook& out);
+// The looks at several destinations at once: out[j] is what look_at(b, t,
+// destinations[j], out[j]) gives (the same sums in the same order), with the storage of
+// every look reused. Throws std::invalid_argument when the spans differ in length.
+void look_at(const BeliefView& b, const BeliefTotals& t, std::span<const plume::Site> destinations,
+             std::span<MoveLook> out);
 
 // The posterior mass a searcher at `destination` can never reach again: what a move there
 // abandons for good (on the lattice, every row downwind of it). World::can_reach is asked

@@ -23,15 +23,18 @@ Decision SpaceAwareInfotaxisPolicy::act(const Knowledge& k) {
   const BeliefView b = BeliefView::of(require_posterior(k, kName));
   const BeliefTotals t = totals(b);
   const auto moves = k.world->moves();
+  destinations_.clear();
+  for (const plume::Move m : moves) destinations_.push_back(k.world->apply(k.position, m));
+  looks_.resize(moves.size());
+  look_at(b, t, destinations_, looks_);
   scores_.clear();
-  for (const plume::Move m : moves) {
-    const plume::Site dest = k.world->apply(k.position, m);
-    look_at(b, t, dest, look_);
-    mean_distance_after(b, dest, look_, distance_, scratch_);
+  for (std::size_t j = 0; j < moves.size(); ++j) {
+    const MoveLook& look = looks_[j];
+    mean_distance_after(b, destinations_[j], look, distance_, scratch_);
     double expected = 0.0;
-    for (std::size_t i = 0; i < look_.p_outcome.size(); ++i) {
-      const double p = look_.p_outcome[i];
-      if (p > 0.0) expected += p * space_aware_value(distance_[i], look_.entropy_after[i] / std::numbers::ln2);
+    for (std::size_t i = 0; i < look.p_outcome.size(); ++i) {
+      const double p = look.p_outcome[i];
+      if (p > 0.0) expected += p * space_aware_value(distance_[i], look.entropy_after[i] / std::numbers::ln2);
     }
     scores_.push_back(expected);
   }

@@ -43,7 +43,8 @@ class SpaceAwareInfotaxisPolicy final : public Policy {
   const std::vector<double>& last_scores() const { return scores_; }
 
  private:
-  MoveLook look_;
+  std::vector<plume::Site> destinations_;
+  std::vector<MoveLook> looks_;
   DistanceScratch scratch_;
   std::vector<double> distance_;
   std::vector<double> scores_;

@@ -135,7 +135,7 @@ TEST(CommandLine, TrajectoryListsTheVisitedSitesAsATableOrCsv) {
   EXPECT_THAT(rows, StartsWith("step,x,y,hits,dx\n0,0,10,1,"));
   // The same episode as evaluate's episode 0 of seed 3.
   const std::string records = (dir / "records.csv").string();
-  ASSERT_EQ(run("evaluate --policy cone --start 0,10 --seed 3 --episodes 1 --csv " + records).status, 0, dir);
+  ASSERT_EQ(run("evaluate --policy cone --start 0,10 --seed 3 --episodes 1 --csv " + records, dir).status, 0);
   const std::string steps = table.out.substr(table.out.find("found after ") + 12);
   EXPECT_THAT(slurp(records), HasSubstr(",found,")) << "episode 0 is found in both";
   EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), std::stol(steps) + 2) << "header, start and one row per step";

@@ -25,6 +25,11 @@ namespace olfsearch::eval {
 namespace {
 
 constexpr std::uint64_t kEpisodes = 1000;
+// Passive's search time has a t^-3 density, so P(T > t) falls like t^-2: from (10, 50)
+// (mean about 2300 steps) roughly one episode in a thousand exceeds the default limit of
+// 10^5 steps, and one in 10^7 exceeds 10^7. With this limit "never misses" is a claim
+// about the policy, not about the censoring; a waiting step costs a few nanoseconds.
+constexpr long kMaxSteps = 10'000'000;
 // One-sided 99.9%: the two-sided quantile at alpha = 2e-3.
 const double kZ = testing::z_quantile(2e-3);
 
@@ -37,6 +42,7 @@ struct Measured {
 Measured measure(const std::string& policy, plume::Site start) {
   LatticeScenarioConfig c;
   c.start = start;
+  c.max_steps = kMaxSteps;
   EvaluatorOptions o;
   o.seed = 2001;
   o.threads = 2;

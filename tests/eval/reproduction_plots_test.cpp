@@ -42,6 +42,7 @@ TEST(ReproductionPlots, TheScriptDrawsEveryFigureFromATinyRun) {
   for (PolicyScaling& s : plan.scaling.studies) {
     s.options.y0 = {5, 10};
     s.options.episodes = 5;
+    s.options.episodes_per_y0.clear();
     s.options.max_steps = 300;
   }
   const auto results = reproduce(plan, context);

@@ -113,7 +113,7 @@ TEST(LogHistogram, DropsBinsThatWouldHoldNoWholeStepAndIntegratesToTheFoundFract
   for (std::size_t i = 0; i < h.counts.size(); ++i) integral += h.density[i] * (h.bin_edges[i + 1] - h.bin_edges[i]);
   EXPECT_NEAR(integral, 0.5, 1e-12);
   EXPECT_EQ(std::accumulate(h.counts.begin(), h.counts.end(), 0ULL), times.size());
-  EXPECT_GT(h.bin_edges.back(), 5000.0);
+  EXPECT_GT(h.bin_edges.back(), static_cast<double>(times.back())) << "the last bin holds the largest time";
 }
 
 TEST(LinearHistogram, SpansTheTimesWithEqualWholeStepBins) {

@@ -159,13 +159,8 @@ const std::map<std::string, double>& miss_allowances() {
   static const std::map<std::string, double> allowances{
       // A random walk strands itself upwind of the source's row about as often as not.
       {"random-walk", 0.9},
-      // The heuristics of the isotropic benchmark know nothing of the lattice's one-way
-      // rule: they step upwind past the source's row (measured 200 episodes: greedy 0.19,
-      // most-likely 0.13, Thompson sampling 0.47, voting 0.58).
-      {"greedy", 0.3},
-      {"most-likely", 0.25},
-      {"thompson", 0.6},
-      {"voting", 0.7},
+      // The posterior heuristics know nothing of the lattice's one-way rule and sometimes
+      // step upwind past the source's row (rates measured as stated above).
       {"max-likelihood", 0.17},
       {"most-likely", 0.17},
       {"infotaxis", 0.25},
