@@ -16,6 +16,7 @@
 
 #include <nlopt.hpp>
 
+#include "eval/distributed.hpp"
 #include "eval/evaluator.hpp"
 #include "plume/random.hpp"
 #include "policies/registry.hpp"
@@ -177,7 +178,9 @@ class Search {
     evaluator.progress = options_.progress;
     evaluator.progress_label = "evaluation " + std::to_string(p.evaluation) + "/" +
                                std::to_string(options_.max_evaluations);
-    Evaluation evaluation = evaluate(scenario_, *candidate, options_.episodes, evaluator);
+    // Under mpirun every rank runs this same search in step: each gets every record of
+    // every evaluation, so NLopt sees the same values and asks for the same points.
+    Evaluation evaluation = evaluate_across_ranks(scenario_, *candidate, options_.episodes, evaluator);
     for (const EpisodeRecord& r : evaluation.records) {
       if (r.status == EpisodeStatus::error) {
         throw std::runtime_error("evaluation " + std::to_string(p.evaluation) + " (" +
@@ -469,7 +472,7 @@ TuneResult tune(const Scenario& scenario, const policies::Policy& policy, const 
       evaluator.threads = options.threads;
       evaluator.progress = options.progress;
       evaluator.progress_label = "fresh episodes";
-      Evaluation fresh = evaluate(scenario, *tuned, options.resolved_fresh_episodes(), evaluator);
+      Evaluation fresh = evaluate_across_ranks(scenario, *tuned, options.resolved_fresh_episodes(), evaluator);
       result.fresh_estimate = estimate_objective(fresh.records, options.statistic);
       result.fresh = make_report(std::move(fresh));
     }

@@ -180,6 +180,7 @@ def load_scaling(source):
     try:
         fits = source.table("scaling_fits", {
             "policy": "str", "statistic": "str", "exponent": "float", "exponent_se": "float",
+            "exponent_se_scatter": "float",
             "prefactor": "float", "paper_exponent": "float"})
     except Missing:
         fits = []
@@ -411,7 +412,9 @@ def plot_scaling(data, out_dir):
             label = policy
             fit = fit_of.get((policy, statistic))
             if fit is not None and math.isfinite(fit["exponent"]):
-                label = rf"{policy}: $k$={fit['exponent']:.3f}$\pm${fit['exponent_se']:.3f}"
+                # The error widened by the points' scatter, as report.md quotes it.
+                se = fit["exponent_se_scatter"]
+                label = rf"{policy}: $k$={fit['exponent']:.3f}$\pm${se:.2g}"
                 grid = np.geomspace(y0.min(), y0.max(), 50)
                 axis.plot(grid, fit["prefactor"] * grid ** fit["exponent"], color=colour,
                           linewidth=1.0)

@@ -1,4 +1,4 @@
-// `mpirun -n 2 olfsearch evaluate|compare ...` on one machine gives every record and every
+// `mpirun -n 2 olfsearch evaluate|compare|tune|scaling ...` on one machine gives every record and every
 // statistic of a single process with the same seed; only rank 0 writes; a checkpoint
 // resumes under another rank count; an error on a rank ends the job with status 2.
 #include <string>
@@ -15,12 +15,14 @@ namespace {
 const std::string kBinary = OLFSEARCH_BINARY;
 const std::string kMpiexec = OLFSEARCH_MPIEXEC;
 
+// What depends on how a run was spread (its cost and its layout), removed at every depth.
 nlohmann::json without_cost(nlohmann::json report) {
   if (report.is_array()) {
     for (auto& r : report) r = without_cost(r);
-    return report;
+  } else if (report.is_object()) {
+    for (const char* key : {"wall_seconds", "episodes_per_second", "threads", "ranks"}) report.erase(key);
+    for (auto& [key, value] : report.items()) value = without_cost(value);
   }
-  for (const char* key : {"wall_seconds", "episodes_per_second", "threads", "ranks"}) report.erase(key);
   return report;
 }
 
@@ -44,10 +46,27 @@ std::vector<std::string> operator+(std::vector<std::string> a, const std::vector
   return a;
 }
 
+// A CSV without its last column, when that is the run's wall time (a tune trace's).
+std::string without_wall_time(const std::string& csv) {
+  if (csv.substr(0, csv.find('\n')).ends_with(",wall_seconds")) {
+    std::string out;
+    std::size_t begin = 0;
+    while (begin < csv.size()) {
+      const std::size_t end = csv.find('\n', begin);
+      const std::string line = csv.substr(begin, end - begin);
+      out += line.substr(0, line.rfind(',')) + '\n';
+      if (end == std::string::npos) break;
+      begin = end + 1;
+    }
+    return out;
+  }
+  return csv;
+}
+
 void expect_same_results(const ScratchDir& dir, const std::string& a, const std::string& b) {
   const std::string csv = read_file(dir / (a + ".csv"));
   EXPECT_GT(count_lines(csv), 1);
-  EXPECT_EQ(csv, read_file(dir / (b + ".csv")));
+  EXPECT_EQ(without_wall_time(csv), without_wall_time(read_file(dir / (b + ".csv"))));
   EXPECT_EQ(without_cost(nlohmann::json::parse(read_file(dir / (a + ".json")))),
             without_cost(nlohmann::json::parse(read_file(dir / (b + ".json")))));
 }
@@ -73,6 +92,32 @@ TEST(DistributedRun, ACompareOverTwoRanksOfTwoThreadsMatchesOneProcessForEveryPo
   const std::vector<std::string> run_args{"compare", "--policies", "passive,cone,max-likelihood", "--start", "-2,15",
                                           "--episodes", "300", "--seed", "3", "--threads", "2",
                                           "--max-steps", "2000"};
+  const Result one = run(single(run_args + outputs(dir, "one")), dir);
+  ASSERT_EQ(one.status, 0) << one.err;
+  const Result two = run(mpirun(2, run_args + outputs(dir, "two")), dir);
+  ASSERT_EQ(two.status, 0) << two.err;
+  expect_same_results(dir, "one", "two");
+}
+
+// Every rank runs the same NLopt search on the same records, so the trace, the optimum and
+// its fresh re-evaluation are those of one process.
+TEST(DistributedRun, ATuneOverTwoRanksFollowsTheTraceOfOneProcess) {
+  const ScratchDir dir;
+  const std::vector<std::string> run_args{"tune", "--policy", "pruned", "--param", "p_c=0.001:0.1", "--max-evals",
+                                          "5", "--max-miss", "0.05", "--start", "0,20", "--episodes", "300",
+                                          "--seed", "4", "--threads", "1"};
+  const Result one = run(single(run_args + outputs(dir, "one")), dir);
+  ASSERT_EQ(one.status, 0) << one.err;
+  const Result two = run(mpirun(2, run_args + outputs(dir, "two")), dir);
+  ASSERT_EQ(two.status, 0) << two.err;
+  expect_same_results(dir, "one", "two");
+  EXPECT_EQ(nlohmann::json::parse(read_file(dir / "two.json"))["trace"].size(), 5U);
+}
+
+TEST(DistributedRun, AScalingStudyOverTwoRanksMatchesOneProcess) {
+  const ScratchDir dir;
+  const std::vector<std::string> run_args{"scaling", "--policy", "cone", "--y0", "10,20,40", "--episodes", "400",
+                                          "--seed", "5", "--threads", "1"};
   const Result one = run(single(run_args + outputs(dir, "one")), dir);
   ASSERT_EQ(one.status, 0) << one.err;
   const Result two = run(mpirun(2, run_args + outputs(dir, "two")), dir);
