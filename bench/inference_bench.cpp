@@ -6,6 +6,7 @@
 //   update      weights read + written, one table run read:   24 bytes per live cell
 //   predictive  weights read, four table runs read:           40 bytes per live cell
 //   entropy     weights read:                                  8 bytes per live cell
+//   entropy, log-posterior kept: weights and their logs read: 16 bytes per live cell
 
 #include <benchmark/benchmark.h>
 
@@ -102,5 +103,18 @@ void BM_PosteriorEntropy(benchmark::State& state) {
   report(state, post.live_cells(), sizeof(double));
 }
 BENCHMARK(BM_PosteriorEntropy)->RangeMultiplier(10)->Range(1000, 1000000);
+
+// The entropy as a planner sees it: the log-posterior is kept current by the updates
+// (Posterior::log_weights()), so the entropy is two dot products and no logarithm per cell.
+void BM_PosteriorEntropyLogsKept(benchmark::State& state) {
+  const Setup& s = setup_for(state.range(0));
+  const Posterior post = *s.prior;
+  (void)post.log_weights();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(post.entropy_nats());
+  }
+  report(state, post.live_cells(), 2 * sizeof(double));
+}
+BENCHMARK(BM_PosteriorEntropyLogsKept)->RangeMultiplier(10)->Range(1000, 1000000);
 
 }  // namespace

@@ -1,9 +1,10 @@
 // One infotaxis decision (six lattice moves, four outcomes each) swept over live supports
 // from 1e3 to 1e6 cells, beside a plain implementation of the same decision: loops over
 // every live cell calling Likelihood::probability() and std::log per cell and outcome.
-// Bytes processed count one read of the weights and log-weights per move plus the four
-// likelihood and log-likelihood tables read per live cell, so the figure reads against
-// the triad of bandwidth_bench.cpp.
+// Bytes processed count what the decision streams per move and live cell: the weight, the
+// table of the observation's entropy and the tables of the three outcomes not derived by
+// complement (policies/move_evaluation.hpp, look_at_expected_entropy), so the figure
+// reads against the triad of bandwidth_bench.cpp.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -74,8 +75,8 @@ void set_counters(benchmark::State& state, const inference::Posterior& p) {
   const auto cells = static_cast<std::int64_t>(p.live_cells());
   state.counters["live_cells"] = static_cast<double>(cells);
   state.SetItemsProcessed(state.iterations() * cells);
-  // Per move: weights + log weights (16 B) and 4 outcomes x (table + log table) (64 B) per cell.
-  state.SetBytesProcessed(state.iterations() * cells * 6 * (16 + 64));
+  // Per move and cell: the weight, the entropy table and three outcome tables, 8 B each.
+  state.SetBytesProcessed(state.iterations() * cells * 6 * (5 * 8));
 }
 
 void BM_InfotaxisDecision(benchmark::State& state) {

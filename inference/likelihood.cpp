@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace olfsearch::inference {
@@ -111,8 +112,28 @@ Likelihood::Likelihood(std::string name, std::vector<plume::Observation> outcome
   }
 
   log_tables_.reserve(tables_.size());
+  plogp_tables_.reserve(tables_.size());
   for (const Eigen::ArrayXd& t : tables_) {
     log_tables_.push_back((t > 0.0).select(t.log(), 0.0));
+    plogp_tables_.push_back(t * log_tables_.back());
+  }
+  outcome_entropy_ = Eigen::ArrayXd::Zero(volume);
+  for (const Eigen::ArrayXd& plogp : plogp_tables_) outcome_entropy_ -= plogp;
+  for (double q : outside_) outside_entropy_ -= q * safe_log(q);
+
+  const auto width = static_cast<Eigen::Index>(box_.width());
+  const std::size_t rows = box_.volume() / static_cast<std::size_t>(box_.width());
+  supports_.assign(rows, Columns{});
+  for (std::size_t r = 0; r < rows; ++r) {
+    const auto at = static_cast<Eigen::Index>(r) * width;
+    Columns& c = supports_[r];
+    for (Eigen::Index i = 0; i < width; ++i) {
+      bool differs = false;
+      for (std::size_t k = 0; k < tables_.size() && !differs; ++k) differs = tables_[k][at + i] != outside_[k];
+      if (!differs) continue;
+      if (c.hi < c.lo) c.lo = static_cast<int>(i);
+      c.hi = static_cast<int>(i);
+    }
   }
 }
 
@@ -128,26 +149,15 @@ int Likelihood::outcome_index(plume::Observation o) const {
                               plume::to_string(o) + "' (its outcomes: " + known + ")");
 }
 
-std::size_t Likelihood::index(int ey, int ez) const {
-  return (static_cast<std::size_t>(ez - box_.lo.z) * static_cast<std::size_t>(box_.rows()) +
-          static_cast<std::size_t>(ey - box_.lo.y)) *
-         static_cast<std::size_t>(box_.width());
-}
-
 double Likelihood::probability(int k, plume::Offset e) const {
   if (!box_.contains(e)) return outside(k);
   return tables_[static_cast<std::size_t>(k)][static_cast<Eigen::Index>(
       index(e.y, e.z) + static_cast<std::size_t>(e.x - box_.lo.x))];
 }
 
-const double* Likelihood::row(int k, int ey, int ez) const {
-  if (ey < box_.lo.y || ey > box_.hi.y || ez < box_.lo.z || ez > box_.hi.z) return nullptr;
-  return tables_[static_cast<std::size_t>(k)].data() + index(ey, ez);
-}
-
-const double* Likelihood::log_row(int k, int ey, int ez) const {
-  if (ey < box_.lo.y || ey > box_.hi.y || ez < box_.lo.z || ez > box_.hi.z) return nullptr;
-  return log_tables_[static_cast<std::size_t>(k)].data() + index(ey, ez);
+void Likelihood::throw_outside_rows(int ey, int ez) const {
+  throw std::out_of_range("row_support: row (" + std::to_string(ey) + ", " + std::to_string(ez) +
+                          ") lies outside the likelihood's box");
 }
 
 double Likelihood::log_outside(int k) const {

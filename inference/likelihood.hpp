@@ -68,19 +68,56 @@ class Likelihood {
   // Hot-loop access. row(k, ey, ez) points at the entry e = (box.lo.x, ey, ez); it is
   // valid for box.width() entries; nullptr when (ey, ez) lies outside the box.
   const OffsetBox& box() const { return box_; }
-  const double* row(int k, int ey, int ez) const;
-  const double* log_row(int k, int ey, int ez) const;
+  // (Inline: planners call these once per row of the posterior and destination.)
+  const double* row(int k, int ey, int ez) const { return at(tables_, k, ey, ez); }
+  const double* log_row(int k, int ey, int ez) const { return at(log_tables_, k, ey, ez); }
+  // The same row of p log p (0 where p = 0): what an expected entropy sums.
+  const double* plogp_row(int k, int ey, int ez) const { return at(plogp_tables_, k, ey, ez); }
+  // The row of the entropy of the outcome, -sum_k p_k log p_k, for a source at each e.
+  const double* outcome_entropy_row(int ey, int ez) const {
+    return has_row(ey, ez) ? outcome_entropy_.data() + index(ey, ez) : nullptr;
+  }
   double outside(int k) const { return outside_[static_cast<std::size_t>(k)]; }
+  double outside_outcome_entropy() const { return outside_entropy_; }
+
+  // The columns [lo, hi] (0 = box.lo.x) of row (ey, ez) where some outcome's probability
+  // differs from its outside value; lo > hi when none does. Beyond them the row is the
+  // outside law exactly, so a sum over sources may treat those cells as outside the box
+  // (on the lattice: hits are confined to the cone |e.x| <= e.y). Throws
+  // std::out_of_range for a row outside the box.
+  struct Columns {
+    int lo = 0;
+    int hi = -1;
+  };
+  Columns row_support(int ey, int ez) const {
+    if (!has_row(ey, ez)) throw_outside_rows(ey, ez);
+    return supports_[index(ey, ez) / static_cast<std::size_t>(box_.width())];
+  }
   double log_outside(int k) const;
 
  private:
-  std::size_t index(int ey, int ez) const;
+  bool has_row(int ey, int ez) const {
+    return ey >= box_.lo.y && ey <= box_.hi.y && ez >= box_.lo.z && ez <= box_.hi.z;
+  }
+  std::size_t index(int ey, int ez) const {
+    return (static_cast<std::size_t>(ez - box_.lo.z) * static_cast<std::size_t>(box_.rows()) +
+            static_cast<std::size_t>(ey - box_.lo.y)) *
+           static_cast<std::size_t>(box_.width());
+  }
+  const double* at(const std::vector<Eigen::ArrayXd>& tables, int k, int ey, int ez) const {
+    return has_row(ey, ez) ? tables[static_cast<std::size_t>(k)].data() + index(ey, ez) : nullptr;
+  }
+  [[noreturn]] void throw_outside_rows(int ey, int ez) const;
 
   std::string name_;
   std::vector<plume::Observation> outcomes_;
   OffsetBox box_;
   std::vector<Eigen::ArrayXd> tables_;
   std::vector<Eigen::ArrayXd> log_tables_;
+  std::vector<Eigen::ArrayXd> plogp_tables_;
+  Eigen::ArrayXd outcome_entropy_;
+  double outside_entropy_ = 0.0;
+  std::vector<Columns> supports_;  // per row, z-major as the tables
   std::vector<double> outside_;
 };
 

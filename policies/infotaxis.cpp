@@ -68,7 +68,8 @@ double InfotaxisPolicy::best_value(const BeliefView& b, plume::Site from, int de
   std::vector<plume::Site> destinations;
   destinations.reserve(moves.size());
   for (const plume::Move m : moves) destinations.push_back(world_->apply(from, m));
-  look_at(b, t, destinations, std::span<MoveLook>(looks_.data() + level * moves.size(), moves.size()));
+  // Only the expected entropies are needed here, never the entropy after each outcome.
+  look_at_expected_entropy(b, t, destinations, std::span<MoveLook>(looks_.data() + level * moves.size(), moves.size()));
 
   for (std::size_t move = 0; move < moves.size(); ++move) {
     const plume::Move m = moves[move];

@@ -1,6 +1,7 @@
 #include "policies/move_evaluation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <span>
 #include <stdexcept>
@@ -31,48 +32,197 @@ RowGeometry row_site(const inference::SiteBox& box, std::size_t r) {
 // previous one, and the loop would run at the adder's latency instead of its
 // throughput. Lane j sums the entries j, j + kLanes, ...; the lanes are added at the end
 // in a fixed order, so the result does not depend on the machine's vector width.
-constexpr Eigen::Index kLanes = 8;
+// Four lanes fill an AVX register; on the x86-64 baseline (SSE2) two registers of two
+// would run short of registers in the fused runs below, so two lanes there (measured:
+// four and eight lanes are slower on SSE2, eight slower than four on AVX-512).
+#ifdef __AVX__
+constexpr Eigen::Index kLanes = 4;
+#else
+constexpr Eigen::Index kLanes = 2;
+#endif
 using Lanes = Eigen::Array<double, kLanes, 1>;
 using LaneRun = Eigen::Map<const Lanes>;
-using Sums = std::pair<double, double>;
 
-// sum w and sum w lw.
-Sums weight_sums(const double* w, const double* lw, Eigen::Index n) {
-  Lanes s0 = Lanes::Zero();
-  Lanes s1 = Lanes::Zero();
+// The raw sums of one destination, gathered row by row: for each outcome k,
+//   a[k] = sum w L_k   and   b[k] = sum w L_k (lw + log L_k) = sum (w lw) L_k + w (L_k log L_k),
+// and over the same cells sum w and sum w lw, from which the cells left out (beyond the
+// tables' support) are accounted for at once. a and b are the look's own storage.
+struct RawLook {
+  double* a = nullptr;
+  double* b = nullptr;
+  double w_in = 0.0;
+  double wlw_in = 0.0;
+};
+
+// One run of n cells of one row against the table entries like[k], plogp[k] (k < K): every
+// outcome in the same pass, so that each weight and log-weight is read once for all of
+// them, and the tables of L log L spare the sum w L log L a multiply per cell.
+template <int K>
+void fused_run(const double* w, const double* lw, const double* const* like, const double* const* plogp,
+               Eigen::Index n, RawLook& raw) {
+  std::array<Lanes, K> a;
+  std::array<Lanes, K> b;
+  a.fill(Lanes::Zero());
+  b.fill(Lanes::Zero());
+  Lanes w_in = Lanes::Zero();
+  Lanes wlw_in = Lanes::Zero();
   Eigen::Index i = 0;
   for (; i + kLanes <= n; i += kLanes) {
-    const LaneRun wi(w + i);
-    s0 += wi;
-    s1 += wi * LaneRun(lw + i);
+    const Lanes wi = LaneRun(w + i);
+    const Lanes wlwi = wi * LaneRun(lw + i);
+    w_in += wi;
+    wlw_in += wlwi;
+    for (int k = 0; k < K; ++k) {
+      const Lanes l = LaneRun(like[k] + i);
+      a[k] += wi * l;
+      b[k] += wlwi * l + wi * LaneRun(plogp[k] + i);
+    }
   }
-  double t0 = s0.sum();
-  double t1 = s1.sum();
+  std::array<double, K> ta;
+  std::array<double, K> tb;
+  for (int k = 0; k < K; ++k) {
+    ta[k] = a[k].sum();
+    tb[k] = b[k].sum();
+  }
+  double tw = w_in.sum();
+  double twlw = wlw_in.sum();
   for (; i < n; ++i) {
-    t0 += w[i];
-    t1 += w[i] * lw[i];
+    const double wlwi = w[i] * lw[i];
+    tw += w[i];
+    twlw += wlwi;
+    for (int k = 0; k < K; ++k) {
+      ta[k] += w[i] * like[k][i];
+      tb[k] += wlwi * like[k][i] + w[i] * plogp[k][i];
+    }
   }
-  return {t0, t1};
+  for (int k = 0; k < K; ++k) {
+    raw.a[k] += ta[k];
+    raw.b[k] += tb[k];
+  }
+  raw.w_in += tw;
+  raw.wlw_in += twlw;
 }
 
-// sum w L and sum w L (lw + log L) in one pass, so that each table entry is read once.
-Sums outcome_sums(const double* w, const double* lw, const double* like, const double* log_like, Eigen::Index n) {
-  Lanes s0 = Lanes::Zero();
-  Lanes s1 = Lanes::Zero();
+// The same for any number of outcomes, one outcome after the other (the fused runs are
+// compiled for the alphabets of the built-in worlds; a larger one takes this path).
+void outcome_by_outcome_run(const double* w, const double* lw, const double* const* like, const double* const* plogp,
+                            int outcomes, Eigen::Index n, RawLook& raw) {
+  for (int k = 0; k < outcomes; ++k) {
+    double ta = 0.0;
+    double tb = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      ta += w[i] * like[k][i];
+      tb += w[i] * lw[i] * like[k][i] + w[i] * plogp[k][i];
+    }
+    raw.a[k] += ta;
+    raw.b[k] += tb;
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    raw.w_in += w[i];
+    raw.wlw_in += w[i] * lw[i];
+  }
+}
+
+constexpr int kMostFusedOutcomes = 8;
+
+void run_sums(const double* w, const double* lw, const double* const* like, const double* const* plogp, int outcomes,
+              Eigen::Index n, RawLook& raw) {
+  switch (outcomes) {
+    case 1: return fused_run<1>(w, lw, like, plogp, n, raw);
+    case 2: return fused_run<2>(w, lw, like, plogp, n, raw);
+    case 3: return fused_run<3>(w, lw, like, plogp, n, raw);
+    case 4: return fused_run<4>(w, lw, like, plogp, n, raw);
+    case 5: return fused_run<5>(w, lw, like, plogp, n, raw);
+    case 6: return fused_run<6>(w, lw, like, plogp, n, raw);
+    case 7: return fused_run<7>(w, lw, like, plogp, n, raw);
+    case kMostFusedOutcomes: return fused_run<kMostFusedOutcomes>(w, lw, like, plogp, n, raw);
+    default: return outcome_by_outcome_run(w, lw, like, plogp, outcomes, n, raw);
+  }
+}
+
+// The raw sums an expected entropy alone needs, per destination: a[k] = sum w L_k for
+// every outcome but the complement c (the outcome most likely outside the tables: on the
+// lattice, nothing), sum w, and sum w H_obs with H_obs = -sum_k L_k log L_k, the entropy
+// of the observation given the source. Since sum_k L_k = 1 at every source,
+//   A_c = sum w - sum_{k != c} A_k   and   sum_k B_k = sum w lw - sum w H_obs,
+// which the whole-belief totals give the rest of: no log-weight is read at all.
+struct RawEntropy {
+  double* a = nullptr;  // indexed by outcome; a[c] is left 0
+  double w_in = 0.0;
+  double wh_in = 0.0;
+};
+
+template <int K>
+void entropy_run(const double* w, const double* h_obs, const double* const* like, int complement, Eigen::Index n,
+                 RawEntropy& raw) {
+  std::array<const double*, K> rows{};
+  for (int k = 0, j = 0; k <= K; ++k) {
+    if (k != complement) rows[static_cast<std::size_t>(j++)] = like[k];
+  }
+  std::array<Lanes, K> a;
+  a.fill(Lanes::Zero());
+  Lanes w_in = Lanes::Zero();
+  Lanes wh_in = Lanes::Zero();
   Eigen::Index i = 0;
   for (; i + kLanes <= n; i += kLanes) {
-    const Lanes wl = LaneRun(w + i) * LaneRun(like + i);
-    s0 += wl;
-    s1 += wl * (LaneRun(lw + i) + LaneRun(log_like + i));
+    const Lanes wi = LaneRun(w + i);
+    w_in += wi;
+    wh_in += wi * LaneRun(h_obs + i);
+    for (int k = 0; k < K; ++k) a[k] += wi * LaneRun(rows[k] + i);
   }
-  double t0 = s0.sum();
-  double t1 = s1.sum();
+  std::array<double, K> ta;
+  for (int k = 0; k < K; ++k) ta[k] = a[k].sum();
+  double tw = w_in.sum();
+  double twh = wh_in.sum();
   for (; i < n; ++i) {
-    const double wl = w[i] * like[i];
-    t0 += wl;
-    t1 += wl * (lw[i] + log_like[i]);
+    tw += w[i];
+    twh += w[i] * h_obs[i];
+    for (int k = 0; k < K; ++k) ta[k] += w[i] * rows[k][i];
   }
-  return {t0, t1};
+  for (int k = 0, j = 0; k <= K; ++k) {
+    if (k != complement) raw.a[k] += ta[static_cast<std::size_t>(j++)];
+  }
+  raw.w_in += tw;
+  raw.wh_in += twh;
+}
+
+void outcome_by_outcome_entropy_run(const double* w, const double* h_obs, const double* const* like, int outcomes,
+                                    int complement, Eigen::Index n, RawEntropy& raw) {
+  for (int k = 0; k < outcomes; ++k) {
+    if (k == complement) continue;
+    double ta = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) ta += w[i] * like[k][i];
+    raw.a[k] += ta;
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    raw.w_in += w[i];
+    raw.wh_in += w[i] * h_obs[i];
+  }
+}
+
+// K + 1 outcomes: the complement and K summed.
+void entropy_sums(const double* w, const double* h_obs, const double* const* like, int outcomes, int complement,
+                  Eigen::Index n, RawEntropy& raw) {
+  switch (outcomes) {
+    case 2: return entropy_run<1>(w, h_obs, like, complement, n, raw);
+    case 3: return entropy_run<2>(w, h_obs, like, complement, n, raw);
+    case 4: return entropy_run<3>(w, h_obs, like, complement, n, raw);
+    case 5: return entropy_run<4>(w, h_obs, like, complement, n, raw);
+    case 6: return entropy_run<5>(w, h_obs, like, complement, n, raw);
+    case 7: return entropy_run<6>(w, h_obs, like, complement, n, raw);
+    case kMostFusedOutcomes: return entropy_run<kMostFusedOutcomes - 1>(w, h_obs, like, complement, n, raw);
+    default: return outcome_by_outcome_entropy_run(w, h_obs, like, outcomes, complement, n, raw);
+  }
+}
+
+// The outcome whose probability is derived rather than summed: the one most probable
+// outside the tables, where it dominates, so that its difference loses no precision.
+int complement_outcome(const inference::Likelihood& lik) {
+  int c = 0;
+  for (int k = 1; k < lik.outcome_count(); ++k) {
+    if (lik.outside(k) > lik.outside(c)) c = k;
+  }
+  return c;
 }
 
 }  // namespace
@@ -100,16 +250,9 @@ BeliefTotals totals(const BeliefView& b) {
 
 namespace {
 
-// The raw sums of one destination, gathered row by row.
-struct RawLook {
-  double w_in = 0.0;    // sum w over the cells whose tables were read
-  double wlw_in = 0.0;  // sum w log w over the same cells
-};
-
-// The row-by-row part of a look is done; add what the cells outside the tables, and the
-// destination's own cell, contribute, and turn raw sums into probabilities and entropies.
-// On entry out.p_outcome[k] holds sum w L_k and out.entropy_after[k] sum w L_k (lw + log L_k)
-// over the table cells.
+// The row-by-row part of a look is done; add what the cells outside the tables' support,
+// and the destination's own cell, contribute, and turn raw sums into probabilities and
+// entropies.
 void finish_look(const BeliefView& b, const BeliefTotals& t, plume::Site dest, const RawLook& raw, MoveLook& out) {
   const auto& box = b.shape->box();
   const auto& lik = b.shape->likelihood();
@@ -179,13 +322,17 @@ void look_at(const BeliefView& b, const BeliefTotals& t, std::span<const plume::
   const int outcomes = lik.outcome_count();
   const auto width = static_cast<std::size_t>(box.width());
 
-  // Raw sums over the cells where the tables are read; outcome k's go in p_outcome[k]
-  // (sum w L) and entropy_after[k] (sum w L (log w + log L)) until finish_look().
+  // Raw sums over the cells where the tables are read, in each look's own storage until
+  // finish_look(): p_outcome[k] holds sum w L_k, entropy_after[k] sum w L_k (lw + log L_k).
   std::vector<RawLook> raw(destinations.size());
-  for (MoveLook& look : out) {
-    look.p_outcome.assign(static_cast<std::size_t>(outcomes), 0.0);
-    look.entropy_after.assign(static_cast<std::size_t>(outcomes), 0.0);
+  for (std::size_t j = 0; j < out.size(); ++j) {
+    out[j].p_outcome.assign(static_cast<std::size_t>(outcomes), 0.0);
+    out[j].entropy_after.assign(static_cast<std::size_t>(outcomes), 0.0);
+    raw[j].a = out[j].p_outcome.data();
+    raw[j].b = out[j].entropy_after.data();
   }
+  std::vector<const double*> like(static_cast<std::size_t>(outcomes));
+  std::vector<const double*> plogp(static_cast<std::size_t>(outcomes));
 
   // One destination after the other, each a pass over the live rows: the tables are
   // then read in order, which the prefetcher follows (rows outside and destinations
@@ -193,8 +340,6 @@ void look_at(const BeliefView& b, const BeliefTotals& t, std::span<const plume::
   const auto& segments = *b.segments;
   for (std::size_t j = 0; j < destinations.size(); ++j) {
     const plume::Site dest = destinations[j];
-    auto& a = out[j].p_outcome;
-    auto& bsum = out[j].entropy_after;
     for (std::size_t r = 0; r < segments.size(); ++r) {
       const auto seg = segments[r];
       if (seg.hi < seg.lo) continue;
@@ -202,26 +347,110 @@ void look_at(const BeliefView& b, const BeliefTotals& t, std::span<const plume::
       const int ey = row.y - dest.y;
       const int ez = row.z - dest.z;
       if (ey < tbox.lo.y || ey > tbox.hi.y || ez < tbox.lo.z || ez > tbox.hi.z) continue;
-      // Columns i whose e.x = box.lo.x + i - dest.x lies inside the table's x range.
-      const int i_lo = std::max(seg.lo, tbox.lo.x + dest.x - box.lo.x);
-      const int i_hi = std::min(seg.hi, tbox.hi.x + dest.x - box.lo.x);
+      // Columns i whose e.x = box.lo.x + i - dest.x lies inside the table row's support
+      // (table column c holds e.x = tbox.lo.x + c); the rest see the outside law.
+      const inference::Likelihood::Columns support = lik.row_support(ey, ez);
+      const int to_cell = tbox.lo.x + dest.x - box.lo.x;
+      const int i_lo = std::max(seg.lo, support.lo + to_cell);
+      const int i_hi = std::min(seg.hi, support.hi + to_cell);
       if (i_hi < i_lo) continue;
       const auto n = static_cast<Eigen::Index>(i_hi - i_lo + 1);
       const auto cell = r * width + static_cast<std::size_t>(i_lo);
-      const auto entry = static_cast<std::ptrdiff_t>(box.lo.x + i_lo - dest.x - tbox.lo.x);
-      const double* w = b.weights + cell;
-      const double* lw = b.log_weights + cell;
-      const Sums in = weight_sums(w, lw, n);
-      raw[j].w_in += in.first;
-      raw[j].wlw_in += in.second;
+      const auto entry = static_cast<std::ptrdiff_t>(i_lo - to_cell);
       for (int k = 0; k < outcomes; ++k) {
-        const Sums o = outcome_sums(w, lw, lik.row(k, ey, ez) + entry, lik.log_row(k, ey, ez) + entry, n);
-        a[static_cast<std::size_t>(k)] += o.first;
-        bsum[static_cast<std::size_t>(k)] += o.second;
+        like[static_cast<std::size_t>(k)] = lik.row(k, ey, ez) + entry;
+        plogp[static_cast<std::size_t>(k)] = lik.plogp_row(k, ey, ez) + entry;
       }
+      run_sums(b.weights + cell, b.log_weights + cell, like.data(), plogp.data(), outcomes, n, raw[j]);
     }
   }
   for (std::size_t j = 0; j < destinations.size(); ++j) finish_look(b, t, destinations[j], raw[j], out[j]);
+}
+
+void look_at_expected_entropy(const BeliefView& b, const BeliefTotals& t, std::span<const plume::Site> destinations,
+                              std::span<MoveLook> out) {
+  if (destinations.size() != out.size()) {
+    throw std::invalid_argument("look_at_expected_entropy: " + std::to_string(destinations.size()) +
+                                " destinations but " + std::to_string(out.size()) + " looks");
+  }
+  const auto& box = b.shape->box();
+  const auto& lik = b.shape->likelihood();
+  const auto& tbox = lik.box();
+  const int outcomes = lik.outcome_count();
+  const int c = complement_outcome(lik);
+  const auto width = static_cast<std::size_t>(box.width());
+  const auto& segments = *b.segments;
+  std::vector<const double*> like(static_cast<std::size_t>(outcomes));
+
+  for (std::size_t j = 0; j < destinations.size(); ++j) {
+    const plume::Site dest = destinations[j];
+    MoveLook& look = out[j];
+    look.p_outcome.assign(static_cast<std::size_t>(outcomes), 0.0);
+    look.entropy_after.clear();
+    RawEntropy raw{look.p_outcome.data()};
+    for (std::size_t r = 0; r < segments.size(); ++r) {
+      const auto seg = segments[r];
+      if (seg.hi < seg.lo) continue;
+      const auto row = row_site(box, r);
+      const int ey = row.y - dest.y;
+      const int ez = row.z - dest.z;
+      if (ey < tbox.lo.y || ey > tbox.hi.y || ez < tbox.lo.z || ez > tbox.hi.z) continue;
+      const inference::Likelihood::Columns support = lik.row_support(ey, ez);
+      const int to_cell = tbox.lo.x + dest.x - box.lo.x;
+      const int i_lo = std::max(seg.lo, support.lo + to_cell);
+      const int i_hi = std::min(seg.hi, support.hi + to_cell);
+      if (i_hi < i_lo) continue;
+      const auto cell = r * width + static_cast<std::size_t>(i_lo);
+      const auto entry = static_cast<std::ptrdiff_t>(i_lo - to_cell);
+      for (int k = 0; k < outcomes; ++k) like[static_cast<std::size_t>(k)] = lik.row(k, ey, ez) + entry;
+      entropy_sums(b.weights + cell, lik.outcome_entropy_row(ey, ez) + entry, like.data(), outcomes, c,
+                   static_cast<Eigen::Index>(i_hi - i_lo + 1), raw);
+    }
+
+    // The cells outside the tables' support see the outside law.
+    auto& a = look.p_outcome;
+    const double w_out = t.weight - raw.w_in;
+    double summed = 0.0;
+    for (int k = 0; k < outcomes; ++k) {
+      if (k != c) summed += a[static_cast<std::size_t>(k)];
+    }
+    a[static_cast<std::size_t>(c)] = raw.w_in - summed;
+    for (int k = 0; k < outcomes; ++k) a[static_cast<std::size_t>(k)] += lik.outside(k) * w_out;
+    double b_total = t.weight_log_weight - (raw.wh_in + lik.outside_outcome_entropy() * w_out);
+
+    // The destination holds the source with probability p_found and emits no outcome.
+    double w_dest = 0.0;
+    if (box.contains(dest)) {
+      const auto r = b.shape->row_index(dest.y, dest.z);
+      const int i = dest.x - box.lo.x;
+      const auto seg = segments[r];
+      if (i >= seg.lo && i <= seg.hi) w_dest = b.weights[r * width + static_cast<std::size_t>(i)];
+    }
+    if (w_dest > 0.0) {
+      const auto cell = b.shape->row_index(dest.y, dest.z) * width + static_cast<std::size_t>(dest.x - box.lo.x);
+      double h_dest = 0.0;
+      for (int k = 0; k < outcomes; ++k) {
+        const double like_dest = lik.probability(k, {0, 0, 0});
+        a[static_cast<std::size_t>(k)] -= w_dest * like_dest;
+        if (like_dest > 0.0) h_dest -= like_dest * std::log(like_dest);
+      }
+      b_total -= w_dest * (b.log_weights[cell] - h_dest);
+    }
+
+    // Raw sums -> probabilities: pi = c w, log pi = log w + log c.
+    const double scale = b.scale;
+    const double log_scale = std::log(scale);
+    double p_total = 0.0;
+    double a_log_a = 0.0;
+    for (double& p : a) {
+      p = std::max(0.0, scale * p);
+      p_total += p;
+      if (p > 0.0) a_log_a += p * std::log(p);
+    }
+    look.p_found = scale * w_dest;
+    // E = sum_k A_k log A_k - sum_k B_k; rounding can leave it a hair below 0.
+    look.expected_entropy = std::max(0.0, a_log_a - (scale * b_total + log_scale * p_total));
+  }
 }
 
 void look_at(const BeliefView& b, const BeliefTotals& t, plume::Site dest, MoveLook& out) {

@@ -60,6 +60,15 @@ void look_at(const BeliefView& b, const BeliefTotals& t, plume::Site destination
 void look_at(const BeliefView& b, const BeliefTotals& t, std::span<const plume::Site> destinations,
              std::span<MoveLook> out);
 
+// The same looks with the expected entropy and the outcome probabilities only
+// (entropy_after is left empty): what a one-step planner needs, for about a third of the
+// arithmetic of look_at. Since the outcome probabilities sum to 1 at every source, the
+// expected entropy needs only sum_k A_k log A_k and the posterior mean of the entropy of
+// the observation, -sum_k L_k log L_k, which the likelihood tabulates; and one outcome's
+// A_k follows from the others'. Equal to look_at's to rounding (tested).
+void look_at_expected_entropy(const BeliefView& b, const BeliefTotals& t, std::span<const plume::Site> destinations,
+                              std::span<MoveLook> out);
+
 // The posterior mass a searcher at `destination` can never reach again: what a move there
 // abandons for good (on the lattice, every row downwind of it). World::can_reach is asked
 // once per row of the posterior, at the row's first live site, which is exact for worlds

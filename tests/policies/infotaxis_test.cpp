@@ -1,15 +1,18 @@
-// The infotaxis planner: its expected entropies against explicit posterior copies updated
-// per outcome, and the lookahead's consistency with the one-step planner.
+// The infotaxis planner: its expected entropies (both looks, both worlds) against explicit
+// posterior copies updated per outcome, and the lookahead's consistency with the one-step planner.
 #include "policies/infotaxis.hpp"
 
 #include <cmath>
 #include <memory>
+#include <span>
 
 #include <gtest/gtest.h>
 
+#include "inference/isotropic_likelihood.hpp"
 #include "inference/lattice_likelihood.hpp"
 #include "inference/posterior.hpp"
 #include "plume/exact_sampler.hpp"
+#include "plume/isotropic_world.hpp"
 #include "plume/lattice_world.hpp"
 #include "policies/move_evaluation.hpp"
 
@@ -75,13 +78,64 @@ TEST_P(ExpectedEntropy, EqualsExplicitPosteriorCopiesUpdatedPerOutcome) {
       for (std::size_t k = 0; k < look.p_outcome.size(); ++k) {
         EXPECT_NEAR(look.p_outcome[k], pred.outcome[k], 1e-12) << "outcome " << k;
       }
-      EXPECT_NEAR(look.expected_entropy, brute_force_expected_entropy(e.posterior, dest), 1e-9)
-          << "seed " << seed << " move " << plume::to_string(m);
+      const double brute = brute_force_expected_entropy(e.posterior, dest);
+      EXPECT_NEAR(look.expected_entropy, brute, 1e-9) << "seed " << seed << " move " << plume::to_string(m);
+
+      // The planner's shortcut (no entropy per outcome, one outcome by complement).
+      MoveLook quick;
+      look_at_expected_entropy(view, t, std::span<const Site>(&dest, 1), std::span<MoveLook>(&quick, 1));
+      EXPECT_NEAR(quick.p_found, pred.found, 1e-12);
+      for (std::size_t k = 0; k < quick.p_outcome.size(); ++k) {
+        EXPECT_NEAR(quick.p_outcome[k], pred.outcome[k], 1e-12) << "outcome " << k;
+      }
+      EXPECT_NEAR(quick.expected_entropy, brute, 1e-9) << "seed " << seed << " move " << plume::to_string(m);
     }
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(BothLaws, ExpectedEntropy, ::testing::Values("gauss", "exact"));
+
+// The same on the isotropic world, whose tables cover every offset of the grid and
+// whose hit levels are Poisson: a 2-D search a few steps in, and every move's expected
+// entropy from both looks against explicit copies.
+TEST(ExpectedEntropyIsotropic, BothLooksEqualExplicitPosteriorCopies) {
+  plume::IsotropicParams params;
+  params.dims = 2;
+  params.lambda = 2.0;
+  params.intensity = 2.0;
+  params.grid_size = 15;
+  const auto world = std::make_shared<const plume::IsotropicWorld>(params);
+  const auto likelihood = inference::make_isotropic_likelihood(world->params());
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    plume::Rng rng(seed);
+    const plume::Start start = world->first_contact(rng);
+    inference::Posterior posterior =
+        inference::isotropic_prior(likelihood, world->params(), start.searcher, start.contact);
+    Site r = start.searcher;
+    for (int i = 0; i < 3; ++i) {
+      const Site next = world->apply(r, world->moves()[static_cast<std::size_t>(i % 2)]);
+      if (next == start.source) break;
+      r = next;
+      posterior.update(r, world->observe(start.source, r, rng));
+    }
+    const BeliefView view = BeliefView::of(posterior);
+    const BeliefTotals t = totals(view);
+    for (const plume::Move m : world->moves()) {
+      const Site dest = world->apply(r, m);
+      const double brute = brute_force_expected_entropy(posterior, dest);
+      MoveLook full;
+      look_at(view, t, dest, full);
+      MoveLook quick;
+      look_at_expected_entropy(view, t, std::span<const Site>(&dest, 1), std::span<MoveLook>(&quick, 1));
+      EXPECT_NEAR(full.expected_entropy, brute, 1e-9) << "seed " << seed;
+      EXPECT_NEAR(quick.expected_entropy, brute, 1e-9) << "seed " << seed;
+      const inference::Predictive pred = posterior.predictive(dest);
+      for (std::size_t k = 0; k < quick.p_outcome.size(); ++k) {
+        EXPECT_NEAR(quick.p_outcome[k], pred.outcome[k], 1e-12) << "outcome " << k;
+      }
+    }
+  }
+}
 
 TEST(Infotaxis, TwoStepLookaheadWithZeroDiscountChoosesAsTheOneStepPlanner) {
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
