@@ -9,8 +9,12 @@ CMAKE_ARGS ?=
 
 .PHONY: run test bench sanitize deps build clean
 
+# The quick reproduction (every figure and claim, small), then the paper's four
+# strategies side by side from the two starts of its Fig. 4.
 run: build
 	$(BUILD)/cli/olfsearch reproduce --quick --out $(OUT)
+	$(BUILD)/cli/olfsearch compare --policies passive,max-likelihood,cone,pruned --start 0,50 --episodes 1000
+	$(BUILD)/cli/olfsearch compare --policies passive,max-likelihood,cone,pruned --start 10,50 --episodes 1000
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)

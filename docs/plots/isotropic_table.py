@@ -57,7 +57,9 @@ def table(dims, lam, reports):
         plain = r["search_time"]
         vr = r.get("variance_reduced")
         vr_mean = f"{vr['found_mean']:.2f} ± {vr['found_mean_se']:.2f}" if vr else "-"
-        vr_miss = f"{vr['p_not_found']:.2g} {interval(vr['p_not_found_ci95'], 4)}" if vr else "-"
+        # A normal interval of a probability, clipped to [0, 1].
+        miss_ci = [max(0.0, vr["p_not_found_ci95"][0]), min(1.0, vr["p_not_found_ci95"][1])] if vr else None
+        vr_miss = f"{vr['p_not_found']:.2g} {interval(miss_ci, 4)}" if vr else "-"
         lines.append(f"| `{policy}` | {plain['mean']:.2f} {interval(plain['mean_ci95'], 2)} | {vr_mean} | "
                      f"{r['misses']['total']} of {r['episodes']} | {vr_miss} |")
     return "\n".join(lines)
