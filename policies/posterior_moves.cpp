@@ -93,18 +93,4 @@ double mean_manhattan_distance(const Marginals& m, plume::Site site) {
   return total * m.scale;
 }
 
-double half_space_mass(const Marginals& m, int axis, int sign, int value) {
-  if (axis < 0 || axis > 2 || (sign != -1 && sign != 1)) {
-    throw std::invalid_argument("a half space needs an axis 0..2 and a sign -1 or +1");
-  }
-  const std::vector<double>& along = m.along[static_cast<std::size_t>(axis)];
-  const int first = coordinate(m.lo, axis);
-  double total = 0.0;
-  for (std::size_t i = 0; i < along.size(); ++i) {
-    const int c = first + static_cast<int>(i);
-    if (sign < 0 ? c < value : c > value) total += along[i];
-  }
-  return total * m.scale;
-}
-
 }  // namespace olfsearch::policies

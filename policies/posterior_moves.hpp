@@ -50,8 +50,4 @@ Marginals marginals(const inference::Posterior& posterior);
 // marginals: sum over axes of E|s_a - site_a|.
 double mean_manhattan_distance(const Marginals& m, plume::Site site);
 
-// The posterior probability that the source's coordinate `axis` (0, 1, 2) is below
-// (`sign` = -1) or above (`sign` = +1) `value`.
-double half_space_mass(const Marginals& m, int axis, int sign, int value);
-
 }  // namespace olfsearch::policies

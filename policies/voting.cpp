@@ -3,23 +3,47 @@
 #include "plume/isotropic_world.hpp"
 #include "policies/posterior_moves.hpp"
 
+#include <vector>
+
 namespace olfsearch::policies {
 
 namespace {
 
-// The half-space votes of a world whose distance is Manhattan and whose moves are single
-// steps along one axis (the isotropic world): a blocked move stays put and gets nothing.
-std::vector<double> half_space_votes(const plume::World& world, const inference::Posterior& posterior,
-                                     plume::Site from) {
-  const Marginals m = marginals(posterior);
-  std::vector<double> votes;
-  for (const plume::Move move : world.moves()) {
-    const plume::Offset step = move.offset();
-    const int axis = step.x != 0 ? 0 : step.y != 0 ? 1 : 2;
-    const int sign = step.x + step.y + step.z;
-    const int value = axis == 0 ? from.x : axis == 1 ? from.y : from.z;
-    votes.push_back(world.apply(from, move) == from ? 0.0 : half_space_mass(m, axis, sign, value));
+// The cone votes of a world whose moves are single steps along one axis (the isotropic
+// world): a source at e = s - r votes for the move (axis a, sign g) when g e_a >= |e_perp|,
+// the Euclidean norm of e's other components, as the benchmark's reference implementation
+// counts them (a source on a diagonal votes for each move it lies on). A blocked move
+// stays put and gets nothing.
+std::vector<double> cone_votes(const plume::World& world, const inference::Posterior& posterior, plume::Site from) {
+  const auto moves = world.moves();
+  std::vector<double> votes(moves.size(), 0.0);
+  std::vector<bool> blocked;
+  for (const plume::Move m : moves) blocked.push_back(world.apply(from, m) == from);
+  const inference::SiteBox& box = posterior.box();
+  const auto& segments = posterior.segments();
+  const auto rows = static_cast<std::size_t>(box.rows());
+  const auto width = static_cast<std::size_t>(box.width());
+  const double* w = posterior.weights().data();
+  for (std::size_t r = 0; r < segments.size(); ++r) {
+    const auto seg = segments[r];
+    const long ey = box.lo.y + static_cast<long>(r % rows) - from.y;
+    const long ez = box.lo.z + static_cast<long>(r / rows) - from.z;
+    for (int i = seg.lo; i <= seg.hi; ++i) {
+      const double weight = w[r * width + static_cast<std::size_t>(i)];
+      if (weight <= 0.0) continue;
+      const long e[3] = {box.lo.x + i - from.x, ey, ez};
+      const long squared = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+      for (std::size_t j = 0; j < moves.size(); ++j) {
+        if (blocked[j]) continue;
+        const plume::Offset step = moves[j].offset();
+        const int axis = step.x != 0 ? 0 : step.y != 0 ? 1 : 2;
+        const long along = (step.x + step.y + step.z) * e[axis];
+        // along >= |e_perp|, in integers: along >= 0 and along^2 >= |e|^2 - along^2.
+        if (along >= 0 && 2 * along * along >= squared) votes[j] += weight;
+      }
+    }
   }
+  for (double& v : votes) v *= posterior.scale();
   return votes;
 }
 
@@ -61,8 +85,7 @@ void VotingPolicy::reset(const EpisodeStart& start) {
 Decision VotingPolicy::act(const Knowledge& k) {
   const inference::Posterior& posterior = require_posterior(k, kName);
   const bool manhattan = dynamic_cast<const plume::IsotropicWorld*>(k.world) != nullptr;
-  scores_ = manhattan ? half_space_votes(*k.world, posterior, k.position)
-                      : votes_by_source(*k.world, posterior, k.position);
+  scores_ = manhattan ? cone_votes(*k.world, posterior, k.position) : votes_by_source(*k.world, posterior, k.position);
   return Decision::go(k.world->moves()[first_best_max(scores_)]);
 }
 

@@ -6,13 +6,15 @@
 // and lies strictly nearer to it, World::min_steps(r', s) < World::min_steps(r, s). The
 // move with the most votes wins.
 //
-// In the isotropic world (Manhattan distance, one axis per move) a source votes for the
-// step toward it along every axis where it differs from the searcher, so the votes of the
-// move -x are the posterior mass of the half-space {s.x < r.x}, and so on: the policy
-// moves along the axis direction that carries the most posterior mass. It computes them
-// that way, from the posterior's marginals. Loisy & Eloy's code instead splits space into
-// cones around the axes (|s_perp| <= |s_axis|); the half-space rule is the literal
-// "every source votes for the moves that bring the searcher nearer".
+// In the isotropic world the votes follow the benchmark's reference implementation
+// (Loisy & Eloy's): the space around the searcher is split into cones about the axis
+// directions, and a source at e = s - r votes for the move along axis a in direction g
+// when g e_a >= |e_perp| (Euclidean norm of the other components; sources on a diagonal
+// vote for each move they lie on). The literal rule above would instead give each move
+// the mass of the half-space it steps into, and in that world that is exactly the ranking
+// of `mean-distance` (a step along +x changes E|s - r|_1 by P(s_x <= r_x) - P(s_x > r_x)),
+// so the literal voting would be mean-distance under another name. votes_by_source() below
+// keeps the literal rule, which the lattice uses.
 //
 // Ties: the first move in World::moves() order among those within kScoreTieTolerance of
 // the best. On the lattice the sources downwind of the searcher vote for nothing (it can

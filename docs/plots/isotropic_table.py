@@ -8,7 +8,8 @@ probability.
     /usr/bin/python3 docs/plots/isotropic_table.py --reuse build/cli/olfsearch out/isotropic
 
 With --reuse, settings whose JSON report already exists are not run again, so a run that
-was stopped resumes where it was."""
+was stopped resumes where it was; --refresh POLICY (with --reuse) runs that one policy
+again in every reused setting and replaces its entry, after a change to it."""
 
 import argparse
 import json
@@ -26,15 +27,29 @@ def setting_name(dims, lam):
     return f"{dims}d_lambda{lam:g}"
 
 
+def compare(binary, dims, lam, policies, out, args):
+    command = [binary, "compare", "--model", "isotropic", "--dims", str(dims), "--lambda", f"{lam:g}",
+               "--intensity", "2", "--policies", ",".join(policies), "--episodes", str(args.episodes),
+               "--seed", str(args.seed), "--max-steps", str(args.max_steps), "--json", out]
+    print(" ".join(command), file=sys.stderr, flush=True)
+    subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
+
+
 def run_setting(binary, out_dir, dims, lam, args):
     path = os.path.join(out_dir, setting_name(dims, lam) + ".json")
     if args.reuse and os.path.isfile(path):
+        for policy in args.refresh:
+            compare(binary, dims, lam, [policy], path + ".part", args)
+            with open(path + ".part") as handle:
+                fresh = json.load(handle)[0]
+            with open(path) as handle:
+                reports = json.load(handle)
+            reports[POLICIES.index(policy)] = fresh
+            with open(path + ".part", "w") as handle:
+                json.dump(reports, handle)
+            os.replace(path + ".part", path)
         return path
-    command = [binary, "compare", "--model", "isotropic", "--dims", str(dims), "--lambda", f"{lam:g}",
-               "--intensity", "2", "--policies", ",".join(POLICIES), "--episodes", str(args.episodes),
-               "--seed", str(args.seed), "--max-steps", str(args.max_steps), "--json", path + ".part"]
-    print(" ".join(command), file=sys.stderr, flush=True)
-    subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
+    compare(binary, dims, lam, POLICIES, path + ".part", args)
     os.replace(path + ".part", path)
     return path
 
@@ -73,6 +88,8 @@ def main():
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--max-steps", type=int, default=10000)
     parser.add_argument("--reuse", action="store_true", help="keep settings already run")
+    parser.add_argument("--refresh", action="append", default=[], choices=POLICIES,
+                        help="with --reuse: run this policy again in the reused settings")
     args = parser.parse_args()
     os.makedirs(args.out_dir, exist_ok=True)
     for dims, lam in SETTINGS:

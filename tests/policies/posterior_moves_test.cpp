@@ -48,7 +48,7 @@ TEST(Marginals, SumTheMassAlongEachAxis) {
   EXPECT_NEAR(m.along[0][2] * m.scale, x2, 1e-14);
 }
 
-TEST(Marginals, GiveTheMeanManhattanDistanceAndHalfSpaceMassesOfTheCells) {
+TEST(Marginals, GiveTheMeanManhattanDistanceOfTheCells) {
   for (int dims : {1, 2, 3}) {
     const auto search = isotropic_search(isotropic_params(dims, 1.0, 11), 11, 5);
     const Marginals m = marginals(search.posterior);
@@ -56,11 +56,6 @@ TEST(Marginals, GiveTheMeanManhattanDistanceAndHalfSpaceMassesOfTheCells) {
       const double brute = posterior_sum(search.posterior, [&](plume::Site s) { return (s - site).manhattan(); });
       EXPECT_NEAR(mean_manhattan_distance(m, site), brute, 1e-12 * std::max(1.0, brute)) << dims << "-D";
     }
-    const int v = search.position.x;
-    const double below = posterior_sum(search.posterior, [&](plume::Site s) { return s.x < v ? 1.0 : 0.0; });
-    const double above = posterior_sum(search.posterior, [&](plume::Site s) { return s.x > v ? 1.0 : 0.0; });
-    EXPECT_NEAR(half_space_mass(m, 0, -1, v), below, 1e-14);
-    EXPECT_NEAR(half_space_mass(m, 0, +1, v), above, 1e-14);
   }
 }
 

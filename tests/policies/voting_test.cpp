@@ -1,5 +1,8 @@
 #include "policies/voting.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "plume/lattice_world.hpp"
@@ -13,7 +16,7 @@ using testing::isotropic_params;
 using testing::isotropic_search;
 using testing::posterior_sum;
 
-TEST(Voting, GivesEachMoveTheMassOfTheHalfSpaceItStepsInto) {
+TEST(Voting, GivesEachMoveTheMassOfTheConeAboutItsAxisDirection) {
   for (int dims : {1, 2, 3}) {
     const auto search = isotropic_search(isotropic_params(dims, 1.0, 11), 13, 5);
     VotingPolicy policy;
@@ -23,24 +26,35 @@ TEST(Voting, GivesEachMoveTheMassOfTheHalfSpaceItStepsInto) {
     const plume::Site r = search.position;
     for (std::size_t i = 0; i < moves.size(); ++i) {
       const plume::Offset step = moves[i].offset();
+      const bool blocked = search.world->apply(r, moves[i]) == r;
+      // The reference's mask: direction * e[axis] >= norm of the other components.
       const double brute = posterior_sum(search.posterior, [&](plume::Site s) {
         const plume::Offset e = s - r;
-        const long along = 1L * e.x * step.x + 1L * e.y * step.y + 1L * e.z * step.z;
-        return along > 0 ? 1.0 : 0.0;
+        const double along = 1.0 * e.x * step.x + 1.0 * e.y * step.y + 1.0 * e.z * step.z;
+        const double perp = std::sqrt(std::max(0.0, 1.0 * e.x * e.x + 1.0 * e.y * e.y + 1.0 * e.z * e.z - along * along));
+        return !blocked && along >= perp ? 1.0 : 0.0;
       });
       EXPECT_NEAR(policy.last_scores()[i], brute, 1e-13) << dims << "-D move " << i;
     }
   }
 }
 
-TEST(Voting, AgreesWithTheSourceBySourceDefinitionInTheIsotropicWorld) {
+TEST(Voting, DiffersFromTheLiteralHalfSpaceRuleInTwoDimensions) {
   const auto search = isotropic_search(isotropic_params(2, 1.0), 17, 8);
   VotingPolicy policy;
   policy.reset({search.world.get(), search.position, {}, 0});
   policy.act(testing::knowledge_of(search));
-  const std::vector<double> reference = votes_by_source(*search.world, search.posterior, search.position);
-  ASSERT_EQ(reference.size(), policy.last_scores().size());
-  for (std::size_t i = 0; i < reference.size(); ++i) EXPECT_NEAR(policy.last_scores()[i], reference[i], 1e-13);
+  // The literal rule counts a source for every axis it is off; the cones count it for one
+  // (or, on a diagonal, for each of its two), so the votes sum to less.
+  const std::vector<double> literal = votes_by_source(*search.world, search.posterior, search.position);
+  double cones = 0.0;
+  double half_spaces = 0.0;
+  for (std::size_t i = 0; i < literal.size(); ++i) {
+    cones += policy.last_scores()[i];
+    half_spaces += literal[i];
+    EXPECT_LE(policy.last_scores()[i], literal[i] + 1e-13) << "a cone lies inside its half-space";
+  }
+  EXPECT_LT(cones, half_spaces);
 }
 
 TEST(Voting, GivesNothingToAMoveIntoTheWall) {
