@@ -225,6 +225,59 @@ int complement_outcome(const inference::Likelihood& lik) {
   return c;
 }
 
+// Calls visit(cell, ey, ez, entry, n) for every run of live cells of the belief that a
+// likelihood table row covers as seen from `dest`: n cells from cell index `cell`, against
+// the table entries from `entry` of row (ey, ez). Only the columns of the row's support
+// are visited (table column c holds e.x = tbox.lo.x + c); every other cell sees the
+// outside law, which the looks add from the whole-belief totals.
+template <class Visit>
+void for_each_table_run(const BeliefView& b, plume::Site dest, Visit&& visit) {
+  const auto& box = b.shape->box();
+  const auto& lik = b.shape->likelihood();
+  const auto& tbox = lik.box();
+  const auto width = static_cast<std::size_t>(box.width());
+  const auto& segments = *b.segments;
+  const int to_cell = tbox.lo.x + dest.x - box.lo.x;
+  for (std::size_t r = 0; r < segments.size(); ++r) {
+    const auto seg = segments[r];
+    if (seg.hi < seg.lo) continue;
+    const auto row = row_site(box, r);
+    const int ey = row.y - dest.y;
+    const int ez = row.z - dest.z;
+    if (ey < tbox.lo.y || ey > tbox.hi.y || ez < tbox.lo.z || ez > tbox.hi.z) continue;
+    const inference::Likelihood::Columns support = lik.row_support(ey, ez);
+    const int i_lo = std::max(seg.lo, support.lo + to_cell);
+    const int i_hi = std::min(seg.hi, support.hi + to_cell);
+    if (i_hi < i_lo) continue;
+    visit(r * width + static_cast<std::size_t>(i_lo), ey, ez, static_cast<std::ptrdiff_t>(i_lo - to_cell),
+          static_cast<Eigen::Index>(i_hi - i_lo + 1));
+  }
+}
+
+// The destination's own cell: its raw weight (0 when it is not live) and its index.
+struct DestinationCell {
+  double weight = 0.0;
+  std::size_t cell = 0;
+};
+
+DestinationCell destination_cell(const BeliefView& b, plume::Site dest) {
+  const auto& box = b.shape->box();
+  if (!box.contains(dest)) return {};
+  const auto r = b.shape->row_index(dest.y, dest.z);
+  const int i = dest.x - box.lo.x;
+  const auto seg = (*b.segments)[r];
+  if (i < seg.lo || i > seg.hi) return {};
+  const std::size_t cell = r * static_cast<std::size_t>(box.width()) + static_cast<std::size_t>(i);
+  return {b.weights[cell], cell};
+}
+
+void require_one_look_per_destination(const char* who, std::size_t destinations, std::size_t looks) {
+  if (destinations != looks) {
+    throw std::invalid_argument(std::string(who) + ": " + std::to_string(destinations) + " destinations but " +
+                                std::to_string(looks) + " looks");
+  }
+}
+
 }  // namespace
 
 BeliefView BeliefView::of(const inference::Posterior& p) {
@@ -254,10 +307,8 @@ namespace {
 // and the destination's own cell, contribute, and turn raw sums into probabilities and
 // entropies.
 void finish_look(const BeliefView& b, const BeliefTotals& t, plume::Site dest, const RawLook& raw, MoveLook& out) {
-  const auto& box = b.shape->box();
   const auto& lik = b.shape->likelihood();
   const int outcomes = lik.outcome_count();
-  const auto width = static_cast<std::size_t>(box.width());
   auto& a = out.p_outcome;
   auto& bsum = out.entropy_after;
 
@@ -273,17 +324,10 @@ void finish_look(const BeliefView& b, const BeliefTotals& t, plume::Site dest, c
   }
 
   // The destination itself holds the source with probability p_found; it emits no outcome.
-  const auto& segments = *b.segments;
-  double w_dest = 0.0;
-  if (box.contains(dest)) {
-    const auto r = b.shape->row_index(dest.y, dest.z);
-    const int i = dest.x - box.lo.x;
-    const auto seg = segments[r];
-    if (i >= seg.lo && i <= seg.hi) w_dest = b.weights[r * width + static_cast<std::size_t>(i)];
-  }
+  const DestinationCell d = destination_cell(b, dest);
+  const double w_dest = d.weight;
   if (w_dest > 0.0) {
-    const auto cell = b.shape->row_index(dest.y, dest.z) * width + static_cast<std::size_t>(dest.x - box.lo.x);
-    const double lw_dest = b.log_weights[cell];
+    const double lw_dest = b.log_weights[d.cell];
     for (int k = 0; k < outcomes; ++k) {
       const double like = lik.probability(k, {0, 0, 0});
       if (like <= 0.0) continue;
@@ -312,15 +356,9 @@ void finish_look(const BeliefView& b, const BeliefTotals& t, plume::Site dest, c
 
 void look_at(const BeliefView& b, const BeliefTotals& t, std::span<const plume::Site> destinations,
              std::span<MoveLook> out) {
-  if (destinations.size() != out.size()) {
-    throw std::invalid_argument("look_at: " + std::to_string(destinations.size()) + " destinations but " +
-                                std::to_string(out.size()) + " looks");
-  }
-  const auto& box = b.shape->box();
+  require_one_look_per_destination("look_at", destinations.size(), out.size());
   const auto& lik = b.shape->likelihood();
-  const auto& tbox = lik.box();
   const int outcomes = lik.outcome_count();
-  const auto width = static_cast<std::size_t>(box.width());
 
   // Raw sums over the cells where the tables are read, in each look's own storage until
   // finish_look(): p_outcome[k] holds sum w L_k, entropy_after[k] sum w L_k (lw + log L_k).
@@ -337,49 +375,24 @@ void look_at(const BeliefView& b, const BeliefTotals& t, std::span<const plume::
   // One destination after the other, each a pass over the live rows: the tables are
   // then read in order, which the prefetcher follows (rows outside and destinations
   // inside measured no faster: the weights stay in cache either way).
-  const auto& segments = *b.segments;
   for (std::size_t j = 0; j < destinations.size(); ++j) {
-    const plume::Site dest = destinations[j];
-    for (std::size_t r = 0; r < segments.size(); ++r) {
-      const auto seg = segments[r];
-      if (seg.hi < seg.lo) continue;
-      const auto row = row_site(box, r);
-      const int ey = row.y - dest.y;
-      const int ez = row.z - dest.z;
-      if (ey < tbox.lo.y || ey > tbox.hi.y || ez < tbox.lo.z || ez > tbox.hi.z) continue;
-      // Columns i whose e.x = box.lo.x + i - dest.x lies inside the table row's support
-      // (table column c holds e.x = tbox.lo.x + c); the rest see the outside law.
-      const inference::Likelihood::Columns support = lik.row_support(ey, ez);
-      const int to_cell = tbox.lo.x + dest.x - box.lo.x;
-      const int i_lo = std::max(seg.lo, support.lo + to_cell);
-      const int i_hi = std::min(seg.hi, support.hi + to_cell);
-      if (i_hi < i_lo) continue;
-      const auto n = static_cast<Eigen::Index>(i_hi - i_lo + 1);
-      const auto cell = r * width + static_cast<std::size_t>(i_lo);
-      const auto entry = static_cast<std::ptrdiff_t>(i_lo - to_cell);
+    for_each_table_run(b, destinations[j], [&](std::size_t cell, int ey, int ez, std::ptrdiff_t entry, Eigen::Index n) {
       for (int k = 0; k < outcomes; ++k) {
         like[static_cast<std::size_t>(k)] = lik.row(k, ey, ez) + entry;
         plogp[static_cast<std::size_t>(k)] = lik.plogp_row(k, ey, ez) + entry;
       }
       run_sums(b.weights + cell, b.log_weights + cell, like.data(), plogp.data(), outcomes, n, raw[j]);
-    }
+    });
   }
   for (std::size_t j = 0; j < destinations.size(); ++j) finish_look(b, t, destinations[j], raw[j], out[j]);
 }
 
 void look_at_expected_entropy(const BeliefView& b, const BeliefTotals& t, std::span<const plume::Site> destinations,
                               std::span<MoveLook> out) {
-  if (destinations.size() != out.size()) {
-    throw std::invalid_argument("look_at_expected_entropy: " + std::to_string(destinations.size()) +
-                                " destinations but " + std::to_string(out.size()) + " looks");
-  }
-  const auto& box = b.shape->box();
+  require_one_look_per_destination("look_at_expected_entropy", destinations.size(), out.size());
   const auto& lik = b.shape->likelihood();
-  const auto& tbox = lik.box();
   const int outcomes = lik.outcome_count();
   const int c = complement_outcome(lik);
-  const auto width = static_cast<std::size_t>(box.width());
-  const auto& segments = *b.segments;
   std::vector<const double*> like(static_cast<std::size_t>(outcomes));
 
   for (std::size_t j = 0; j < destinations.size(); ++j) {
@@ -388,24 +401,10 @@ void look_at_expected_entropy(const BeliefView& b, const BeliefTotals& t, std::s
     look.p_outcome.assign(static_cast<std::size_t>(outcomes), 0.0);
     look.entropy_after.clear();
     RawEntropy raw{look.p_outcome.data()};
-    for (std::size_t r = 0; r < segments.size(); ++r) {
-      const auto seg = segments[r];
-      if (seg.hi < seg.lo) continue;
-      const auto row = row_site(box, r);
-      const int ey = row.y - dest.y;
-      const int ez = row.z - dest.z;
-      if (ey < tbox.lo.y || ey > tbox.hi.y || ez < tbox.lo.z || ez > tbox.hi.z) continue;
-      const inference::Likelihood::Columns support = lik.row_support(ey, ez);
-      const int to_cell = tbox.lo.x + dest.x - box.lo.x;
-      const int i_lo = std::max(seg.lo, support.lo + to_cell);
-      const int i_hi = std::min(seg.hi, support.hi + to_cell);
-      if (i_hi < i_lo) continue;
-      const auto cell = r * width + static_cast<std::size_t>(i_lo);
-      const auto entry = static_cast<std::ptrdiff_t>(i_lo - to_cell);
+    for_each_table_run(b, dest, [&](std::size_t cell, int ey, int ez, std::ptrdiff_t entry, Eigen::Index n) {
       for (int k = 0; k < outcomes; ++k) like[static_cast<std::size_t>(k)] = lik.row(k, ey, ez) + entry;
-      entropy_sums(b.weights + cell, lik.outcome_entropy_row(ey, ez) + entry, like.data(), outcomes, c,
-                   static_cast<Eigen::Index>(i_hi - i_lo + 1), raw);
-    }
+      entropy_sums(b.weights + cell, lik.outcome_entropy_row(ey, ez) + entry, like.data(), outcomes, c, n, raw);
+    });
 
     // The cells outside the tables' support see the outside law.
     auto& a = look.p_outcome;
@@ -419,22 +418,16 @@ void look_at_expected_entropy(const BeliefView& b, const BeliefTotals& t, std::s
     double b_total = t.weight_log_weight - (raw.wh_in + lik.outside_outcome_entropy() * w_out);
 
     // The destination holds the source with probability p_found and emits no outcome.
-    double w_dest = 0.0;
-    if (box.contains(dest)) {
-      const auto r = b.shape->row_index(dest.y, dest.z);
-      const int i = dest.x - box.lo.x;
-      const auto seg = segments[r];
-      if (i >= seg.lo && i <= seg.hi) w_dest = b.weights[r * width + static_cast<std::size_t>(i)];
-    }
+    const DestinationCell d = destination_cell(b, dest);
+    const double w_dest = d.weight;
     if (w_dest > 0.0) {
-      const auto cell = b.shape->row_index(dest.y, dest.z) * width + static_cast<std::size_t>(dest.x - box.lo.x);
       double h_dest = 0.0;
       for (int k = 0; k < outcomes; ++k) {
         const double like_dest = lik.probability(k, {0, 0, 0});
         a[static_cast<std::size_t>(k)] -= w_dest * like_dest;
         if (like_dest > 0.0) h_dest -= like_dest * std::log(like_dest);
       }
-      b_total -= w_dest * (b.log_weights[cell] - h_dest);
+      b_total -= w_dest * (b.log_weights[d.cell] - h_dest);
     }
 
     // Raw sums -> probabilities: pi = c w, log pi = log w + log c.

@@ -1,8 +1,8 @@
 #pragma once
 // What the heuristics of the isotropic benchmark (Loisy & Eloy 2022) share: the checks
 // that an episode gives a policy what it needs, the deterministic choice among scored
-// moves, and the posterior's marginals along each axis, from which Manhattan-distance
-// sums and half-space masses follow in O(cells + moves x side) rather than
+// moves, a walk over the live cells, and the posterior's marginals along each axis, from
+// which Manhattan-distance sums follow in O(cells + moves x side) rather than
 // O(cells x moves).
 
 #include <array>
@@ -49,5 +49,25 @@ Marginals marginals(const inference::Posterior& posterior);
 // The posterior mean of the Manhattan distance |s - site|_1 (site anywhere), from the
 // marginals: sum over axes of E|s_a - site_a|.
 double mean_manhattan_distance(const Marginals& m, plume::Site site);
+
+// Calls visit(site, w) for every live cell of the posterior with raw weight w > 0 (its
+// probability is w * posterior.scale()), row by row.
+template <class Visit>
+void for_each_live_cell(const inference::Posterior& posterior, Visit&& visit) {
+  const inference::SiteBox& box = posterior.box();
+  const auto& segments = posterior.segments();
+  const auto rows = static_cast<std::size_t>(box.rows());
+  const auto width = static_cast<std::size_t>(box.width());
+  const double* w = posterior.weights().data();
+  for (std::size_t r = 0; r < segments.size(); ++r) {
+    const auto seg = segments[r];
+    const int y = box.lo.y + static_cast<int>(r % rows);
+    const int z = box.lo.z + static_cast<int>(r / rows);
+    for (int i = seg.lo; i <= seg.hi; ++i) {
+      const double weight = w[r * width + static_cast<std::size_t>(i)];
+      if (weight > 0.0) visit(plume::Site{box.lo.x + i, y, z}, weight);
+    }
+  }
+}
 
 }  // namespace olfsearch::policies

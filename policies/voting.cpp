@@ -19,30 +19,18 @@ std::vector<double> cone_votes(const plume::World& world, const inference::Poste
   std::vector<double> votes(moves.size(), 0.0);
   std::vector<bool> blocked;
   for (const plume::Move m : moves) blocked.push_back(world.apply(from, m) == from);
-  const inference::SiteBox& box = posterior.box();
-  const auto& segments = posterior.segments();
-  const auto rows = static_cast<std::size_t>(box.rows());
-  const auto width = static_cast<std::size_t>(box.width());
-  const double* w = posterior.weights().data();
-  for (std::size_t r = 0; r < segments.size(); ++r) {
-    const auto seg = segments[r];
-    const long ey = box.lo.y + static_cast<long>(r % rows) - from.y;
-    const long ez = box.lo.z + static_cast<long>(r / rows) - from.z;
-    for (int i = seg.lo; i <= seg.hi; ++i) {
-      const double weight = w[r * width + static_cast<std::size_t>(i)];
-      if (weight <= 0.0) continue;
-      const long e[3] = {box.lo.x + i - from.x, ey, ez};
-      const long squared = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
-      for (std::size_t j = 0; j < moves.size(); ++j) {
-        if (blocked[j]) continue;
-        const plume::Offset step = moves[j].offset();
-        const int axis = step.x != 0 ? 0 : step.y != 0 ? 1 : 2;
-        const long along = (step.x + step.y + step.z) * e[axis];
-        // along >= |e_perp|, in integers: along >= 0 and along^2 >= |e|^2 - along^2.
-        if (along >= 0 && 2 * along * along >= squared) votes[j] += weight;
-      }
+  for_each_live_cell(posterior, [&](plume::Site s, double weight) {
+    const long e[3] = {s.x - from.x, s.y - from.y, s.z - from.z};
+    const long squared = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+    for (std::size_t j = 0; j < moves.size(); ++j) {
+      if (blocked[j]) continue;
+      const plume::Offset step = moves[j].offset();
+      const int axis = step.x != 0 ? 0 : step.y != 0 ? 1 : 2;
+      const long along = (step.x + step.y + step.z) * e[axis];
+      // along >= |e_perp|, in integers: along >= 0 and along^2 >= |e|^2 - along^2.
+      if (along >= 0 && 2 * along * along >= squared) votes[j] += weight;
     }
-  }
+  });
   for (double& v : votes) v *= posterior.scale();
   return votes;
 }
@@ -55,24 +43,13 @@ std::vector<double> votes_by_source(const plume::World& world, const inference::
   std::vector<plume::Site> destinations;
   for (const plume::Move m : moves) destinations.push_back(world.apply(from, m));
   std::vector<double> votes(moves.size(), 0.0);
-  const inference::SiteBox& box = posterior.box();
-  const auto& segments = posterior.segments();
-  const auto rows = static_cast<std::size_t>(box.rows());
-  const auto width = static_cast<std::size_t>(box.width());
-  const double* w = posterior.weights().data();
-  for (std::size_t r = 0; r < segments.size(); ++r) {
-    const auto seg = segments[r];
-    for (int i = seg.lo; i <= seg.hi; ++i) {
-      const double weight = w[r * width + static_cast<std::size_t>(i)];
-      if (weight <= 0.0) continue;
-      const plume::Site s{box.lo.x + i, box.lo.y + static_cast<int>(r % rows), box.lo.z + static_cast<int>(r / rows)};
-      if (!world.can_reach(s, from)) continue;
-      const long here = world.min_steps(from, s);
-      for (std::size_t j = 0; j < destinations.size(); ++j) {
-        if (world.can_reach(s, destinations[j]) && world.min_steps(destinations[j], s) < here) votes[j] += weight;
-      }
+  for_each_live_cell(posterior, [&](plume::Site s, double weight) {
+    if (!world.can_reach(s, from)) return;
+    const long here = world.min_steps(from, s);
+    for (std::size_t j = 0; j < destinations.size(); ++j) {
+      if (world.can_reach(s, destinations[j]) && world.min_steps(destinations[j], s) < here) votes[j] += weight;
     }
-  }
+  });
   for (double& v : votes) v *= posterior.scale();
   return votes;
 }
