@@ -24,7 +24,9 @@ bool python_with_matplotlib() {
 }
 
 TEST(ReproductionPlots, TheScriptDrawsEveryFigureFromATinyRun) {
-  if (!python_with_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 with matplotlib is not installed";
+  // scripts/install-deps installs matplotlib with the rest, so its absence is a broken
+  // install, not a reason to skip the figures.
+  ASSERT_TRUE(python_with_matplotlib()) << "/usr/bin/python3 cannot import matplotlib and numpy: run scripts/install-deps";
   ExperimentContext context;
   context.out = std::filesystem::temp_directory_path() / ("olfsearch-plots-" + std::to_string(::getpid()));
   std::filesystem::remove_all(context.out);
