@@ -1,10 +1,23 @@
 // olfsearch: the command line (DESIGN §5). Errors are caught here, once.
+#include <cstdio>
 #include <exception>
 #include <iostream>
 #include <string>
 
 #include "cli/command.hpp"
 #include "eval/distributed.hpp"
+
+namespace {
+
+// One write for the whole line: under mpirun, the launcher's own messages share the
+// terminal, and a line written piece by piece can be split by them.
+void write_error_line(const std::string& text) {
+  const std::string line = text + "\n";
+  std::fwrite(line.data(), 1, line.size(), stderr);
+  std::fflush(stderr);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   // Joins the MPI job only when launched by mpirun. Its other ranks compute the same
@@ -35,11 +48,11 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // Every rank parses the same arguments and fails alike: one of them says so.
-    if (mpi.rank() == 0) std::cerr << "olfsearch: " << e.what() << " (see olfsearch --help)\n";
+    if (mpi.rank() == 0) write_error_line(std::string("olfsearch: ") + e.what() + " (see olfsearch --help)");
     return 2;
   } catch (const std::exception& e) {
     const std::string who = mpi.size() > 1 ? "olfsearch (rank " + std::to_string(mpi.rank()) + ")" : "olfsearch";
-    std::cerr << who << ": error: " << e.what() << "\n";
+    write_error_line(who + ": error: " + e.what());
     // The other ranks may be waiting for this one: end the whole job.
     mpi.abort(2);
     return 2;

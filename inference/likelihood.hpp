@@ -95,6 +95,24 @@ class Likelihood {
   }
   double log_outside(int k) const;
 
+  // The same rows as offsets, for loops that visit many rows of many tables: row(k, ey,
+  // ez) is table(k) + table_row(ey, ez).offset (plogp_row likewise), and outcome_entropy_row(ey, ez) is
+  // outcome_entropy_table() + the same offset. Precondition (unchecked): (ey, ez) lies
+  // inside the box's rows.
+  struct TableRow {
+    std::size_t offset = 0;
+    Columns support;
+  };
+  TableRow table_row(int ey, int ez) const {
+    const std::size_t n = static_cast<std::size_t>(ez - box_.lo.z) * static_cast<std::size_t>(box_.rows()) +
+                          static_cast<std::size_t>(ey - box_.lo.y);
+    return {n * static_cast<std::size_t>(box_.width()), supports_[n]};
+  }
+  const double* table(int k) const { return tables_[static_cast<std::size_t>(k)].data(); }
+  const double* plogp_table(int k) const { return plogp_tables_[static_cast<std::size_t>(k)].data(); }
+  const double* outcome_entropy_table() const { return outcome_entropy_.data(); }
+  bool has_table_row(int ey, int ez) const { return has_row(ey, ez); }
+
  private:
   bool has_row(int ey, int ez) const {
     return ey >= box_.lo.y && ey <= box_.hi.y && ez >= box_.lo.z && ez <= box_.hi.z;

@@ -7,6 +7,7 @@ olfsearch_module(policies
     max_likelihood.cpp
     cone.cpp
     pruned.cpp
+    entropy_kernel.cpp
     move_evaluation.cpp
     infotaxis.cpp
     posterior_moves.cpp
@@ -20,3 +21,6 @@ olfsearch_module(policies
     space_aware_infotaxis.cpp
   DEPENDS
     olfsearch::inference)
+
+# Every variant of the entropy kernel must round alike: no multiply-add fusion there.
+set_source_files_properties(entropy_kernel.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

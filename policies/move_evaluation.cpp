@@ -11,6 +11,8 @@
 
 #include <Eigen/Core>
 
+#include "policies/entropy_kernel.hpp"
+
 namespace olfsearch::policies {
 
 namespace {
@@ -140,81 +142,6 @@ void run_sums(const double* w, const double* lw, const double* const* like, cons
   }
 }
 
-// The raw sums an expected entropy alone needs, per destination: a[k] = sum w L_k for
-// every outcome but the complement c (the outcome most likely outside the tables: on the
-// lattice, nothing), sum w, and sum w H_obs with H_obs = -sum_k L_k log L_k, the entropy
-// of the observation given the source. Since sum_k L_k = 1 at every source,
-//   A_c = sum w - sum_{k != c} A_k   and   sum_k B_k = sum w lw - sum w H_obs,
-// which the whole-belief totals give the rest of: no log-weight is read at all.
-struct RawEntropy {
-  double* a = nullptr;  // indexed by outcome; a[c] is left 0
-  double w_in = 0.0;
-  double wh_in = 0.0;
-};
-
-template <int K>
-void entropy_run(const double* w, const double* h_obs, const double* const* like, int complement, Eigen::Index n,
-                 RawEntropy& raw) {
-  std::array<const double*, K> rows{};
-  for (int k = 0, j = 0; k <= K; ++k) {
-    if (k != complement) rows[static_cast<std::size_t>(j++)] = like[k];
-  }
-  std::array<Lanes, K> a;
-  a.fill(Lanes::Zero());
-  Lanes w_in = Lanes::Zero();
-  Lanes wh_in = Lanes::Zero();
-  Eigen::Index i = 0;
-  for (; i + kLanes <= n; i += kLanes) {
-    const Lanes wi = LaneRun(w + i);
-    w_in += wi;
-    wh_in += wi * LaneRun(h_obs + i);
-    for (int k = 0; k < K; ++k) a[k] += wi * LaneRun(rows[k] + i);
-  }
-  std::array<double, K> ta;
-  for (int k = 0; k < K; ++k) ta[k] = a[k].sum();
-  double tw = w_in.sum();
-  double twh = wh_in.sum();
-  for (; i < n; ++i) {
-    tw += w[i];
-    twh += w[i] * h_obs[i];
-    for (int k = 0; k < K; ++k) ta[k] += w[i] * rows[k][i];
-  }
-  for (int k = 0, j = 0; k <= K; ++k) {
-    if (k != complement) raw.a[k] += ta[static_cast<std::size_t>(j++)];
-  }
-  raw.w_in += tw;
-  raw.wh_in += twh;
-}
-
-void outcome_by_outcome_entropy_run(const double* w, const double* h_obs, const double* const* like, int outcomes,
-                                    int complement, Eigen::Index n, RawEntropy& raw) {
-  for (int k = 0; k < outcomes; ++k) {
-    if (k == complement) continue;
-    double ta = 0.0;
-    for (Eigen::Index i = 0; i < n; ++i) ta += w[i] * like[k][i];
-    raw.a[k] += ta;
-  }
-  for (Eigen::Index i = 0; i < n; ++i) {
-    raw.w_in += w[i];
-    raw.wh_in += w[i] * h_obs[i];
-  }
-}
-
-// K + 1 outcomes: the complement and K summed.
-void entropy_sums(const double* w, const double* h_obs, const double* const* like, int outcomes, int complement,
-                  Eigen::Index n, RawEntropy& raw) {
-  switch (outcomes) {
-    case 2: return entropy_run<1>(w, h_obs, like, complement, n, raw);
-    case 3: return entropy_run<2>(w, h_obs, like, complement, n, raw);
-    case 4: return entropy_run<3>(w, h_obs, like, complement, n, raw);
-    case 5: return entropy_run<4>(w, h_obs, like, complement, n, raw);
-    case 6: return entropy_run<5>(w, h_obs, like, complement, n, raw);
-    case 7: return entropy_run<6>(w, h_obs, like, complement, n, raw);
-    case kMostFusedOutcomes: return entropy_run<kMostFusedOutcomes - 1>(w, h_obs, like, complement, n, raw);
-    default: return outcome_by_outcome_entropy_run(w, h_obs, like, outcomes, complement, n, raw);
-  }
-}
-
 // The outcome whose probability is derived rather than summed: the one most probable
 // outside the tables, where it dominates, so that its difference loses no precision.
 int complement_outcome(const inference::Likelihood& lik) {
@@ -225,32 +152,47 @@ int complement_outcome(const inference::Likelihood& lik) {
   return c;
 }
 
-// Calls visit(cell, ey, ez, entry, n) for every run of live cells of the belief that a
-// likelihood table row covers as seen from `dest`: n cells from cell index `cell`, against
-// the table entries from `entry` of row (ey, ez). Only the columns of the row's support
-// are visited (table column c holds e.x = tbox.lo.x + c); every other cell sees the
-// outside law, which the looks add from the whole-belief totals.
+// The run of live cells of posterior row r (its segment `seg`, at `row`) that a likelihood
+// table row covers as seen from `dest`: n cells from cell index `cell`, against the table
+// entries from offset `entry` of every table (Likelihood::table). Only the columns of the
+// row's support are covered; every other cell sees the outside law, which the looks add
+// from the whole-belief totals. n = 0 when the row has no such run. `to_cell` is
+// tbox.lo.x + dest.x - box.lo.x: table column c sees cell column c + to_cell.
+struct TableRun {
+  std::size_t cell = 0;
+  std::size_t entry = 0;
+  Eigen::Index n = 0;
+};
+
+inline TableRun table_run(const inference::Likelihood& lik, inference::Posterior::Segment seg, std::size_t r,
+                          std::size_t width, RowGeometry row, plume::Site dest, int to_cell) {
+  const int ey = row.y - dest.y;
+  const int ez = row.z - dest.z;
+  if (!lik.has_table_row(ey, ez)) return {};
+  const inference::Likelihood::TableRow table_row = lik.table_row(ey, ez);
+  const int i_lo = std::max(seg.lo, table_row.support.lo + to_cell);
+  const int i_hi = std::min(seg.hi, table_row.support.hi + to_cell);
+  if (i_hi < i_lo) return {};
+  return {r * width + static_cast<std::size_t>(i_lo), table_row.offset + static_cast<std::size_t>(i_lo - to_cell),
+          static_cast<Eigen::Index>(i_hi - i_lo + 1)};
+}
+
+int to_cell_of(const BeliefView& b, plume::Site dest) {
+  return b.shape->likelihood().box().lo.x + dest.x - b.shape->box().lo.x;
+}
+
+// Calls visit(run) for every table run of the belief as seen from `dest`, row by row.
 template <class Visit>
 void for_each_table_run(const BeliefView& b, plume::Site dest, Visit&& visit) {
   const auto& box = b.shape->box();
   const auto& lik = b.shape->likelihood();
-  const auto& tbox = lik.box();
   const auto width = static_cast<std::size_t>(box.width());
-  const auto& segments = *b.segments;
-  const int to_cell = tbox.lo.x + dest.x - box.lo.x;
-  for (std::size_t r = 0; r < segments.size(); ++r) {
-    const auto seg = segments[r];
+  const int to_cell = to_cell_of(b, dest);
+  for (std::size_t r = 0; r < b.segments->size(); ++r) {
+    const auto seg = (*b.segments)[r];
     if (seg.hi < seg.lo) continue;
-    const auto row = row_site(box, r);
-    const int ey = row.y - dest.y;
-    const int ez = row.z - dest.z;
-    if (ey < tbox.lo.y || ey > tbox.hi.y || ez < tbox.lo.z || ez > tbox.hi.z) continue;
-    const inference::Likelihood::Columns support = lik.row_support(ey, ez);
-    const int i_lo = std::max(seg.lo, support.lo + to_cell);
-    const int i_hi = std::min(seg.hi, support.hi + to_cell);
-    if (i_hi < i_lo) continue;
-    visit(r * width + static_cast<std::size_t>(i_lo), ey, ez, static_cast<std::ptrdiff_t>(i_lo - to_cell),
-          static_cast<Eigen::Index>(i_hi - i_lo + 1));
+    const TableRun run = table_run(lik, seg, r, width, row_site(box, r), dest, to_cell);
+    if (run.n > 0) visit(run);
   }
 }
 
@@ -286,19 +228,15 @@ BeliefView BeliefView::of(const inference::Posterior& p) {
 
 BeliefTotals totals(const BeliefView& b) {
   const auto width = static_cast<std::size_t>(b.shape->box().width());
-  BeliefTotals t;
+  kernels::WeightSums sums;
   const auto& segments = *b.segments;
   for (std::size_t r = 0; r < segments.size(); ++r) {
     const auto seg = segments[r];
     if (seg.hi < seg.lo) continue;
     const auto offset = r * width + static_cast<std::size_t>(seg.lo);
-    const auto n = static_cast<Eigen::Index>(seg.hi - seg.lo + 1);
-    const ConstSegment w(b.weights + offset, n);
-    const ConstSegment lw(b.log_weights + offset, n);
-    t.weight += w.sum();
-    t.weight_log_weight += (w * lw).sum();
+    kernels::add_weight_sums({b.weights + offset, b.log_weights + offset, seg.hi - seg.lo + 1}, sums);
   }
-  return t;
+  return {sums.w, sums.w_log_w};
 }
 
 namespace {
@@ -376,12 +314,12 @@ void look_at(const BeliefView& b, const BeliefTotals& t, std::span<const plume::
   // then read in order, which the prefetcher follows (rows outside and destinations
   // inside measured no faster: the weights stay in cache either way).
   for (std::size_t j = 0; j < destinations.size(); ++j) {
-    for_each_table_run(b, destinations[j], [&](std::size_t cell, int ey, int ez, std::ptrdiff_t entry, Eigen::Index n) {
+    for_each_table_run(b, destinations[j], [&](const TableRun& run) {
       for (int k = 0; k < outcomes; ++k) {
-        like[static_cast<std::size_t>(k)] = lik.row(k, ey, ez) + entry;
-        plogp[static_cast<std::size_t>(k)] = lik.plogp_row(k, ey, ez) + entry;
+        like[static_cast<std::size_t>(k)] = lik.table(k) + run.entry;
+        plogp[static_cast<std::size_t>(k)] = lik.plogp_table(k) + run.entry;
       }
-      run_sums(b.weights + cell, b.log_weights + cell, like.data(), plogp.data(), outcomes, n, raw[j]);
+      run_sums(b.weights + run.cell, b.log_weights + run.cell, like.data(), plogp.data(), outcomes, run.n, raw[j]);
     });
   }
   for (std::size_t j = 0; j < destinations.size(); ++j) finish_look(b, t, destinations[j], raw[j], out[j]);
@@ -393,29 +331,59 @@ void look_at_expected_entropy(const BeliefView& b, const BeliefTotals& t, std::s
   const auto& lik = b.shape->likelihood();
   const int outcomes = lik.outcome_count();
   const int c = complement_outcome(lik);
-  std::vector<const double*> like(static_cast<std::size_t>(outcomes));
+  std::vector<int> summed_outcomes;
+  for (int k = 0; k < outcomes; ++k) {
+    if (k != c) summed_outcomes.push_back(k);
+  }
+  const auto tables = summed_outcomes.size();
+
+  // Destination j's sums of w L_k, for the summed outcomes in order, at sums_of[j].a.
+  std::vector<double> summed(destinations.size() * tables, 0.0);
+  std::vector<kernels::EntropySums> sums_of(destinations.size());
+  for (std::size_t j = 0; j < destinations.size(); ++j) sums_of[j].a = summed.data() + j * tables;
+
+  // Row by row, every destination at each row: neighbouring destinations read the same
+  // or adjacent table rows, so each table row comes from memory once per decision and is
+  // read from cache for the other destinations and the next posterior rows.
+  const auto& box = b.shape->box();
+  const auto width = static_cast<std::size_t>(box.width());
+  std::vector<const double*> tables_of(tables);
+  for (std::size_t k = 0; k < tables; ++k) tables_of[k] = lik.table(summed_outcomes[k]);
+  std::vector<int> to_cell(destinations.size());
+  for (std::size_t j = 0; j < destinations.size(); ++j) to_cell[j] = to_cell_of(b, destinations[j]);
+  std::vector<const double*> like(tables);
+  for (std::size_t r = 0; r < b.segments->size(); ++r) {
+    const auto seg = (*b.segments)[r];
+    if (seg.hi < seg.lo) continue;
+    const auto row = row_site(box, r);
+    for (std::size_t j = 0; j < destinations.size(); ++j) {
+      const TableRun run = table_run(lik, seg, r, width, row, destinations[j], to_cell[j]);
+      if (run.n == 0) continue;
+      for (std::size_t k = 0; k < tables; ++k) like[k] = tables_of[k] + run.entry;
+      const kernels::EntropyRun sums_run{b.weights + run.cell, lik.outcome_entropy_table() + run.entry, like.data(),
+                                         static_cast<int>(tables), run.n};
+      kernels::add_entropy_sums(sums_run, sums_of[j]);
+    }
+  }
 
   for (std::size_t j = 0; j < destinations.size(); ++j) {
     const plume::Site dest = destinations[j];
     MoveLook& look = out[j];
     look.p_outcome.assign(static_cast<std::size_t>(outcomes), 0.0);
     look.entropy_after.clear();
-    RawEntropy raw{look.p_outcome.data()};
-    for_each_table_run(b, dest, [&](std::size_t cell, int ey, int ez, std::ptrdiff_t entry, Eigen::Index n) {
-      for (int k = 0; k < outcomes; ++k) like[static_cast<std::size_t>(k)] = lik.row(k, ey, ez) + entry;
-      entropy_sums(b.weights + cell, lik.outcome_entropy_row(ey, ez) + entry, like.data(), outcomes, c, n, raw);
-    });
+    const kernels::EntropySums& raw = sums_of[j];
+    double summed_weight = 0.0;
+    for (std::size_t k = 0; k < tables; ++k) {
+      look.p_outcome[static_cast<std::size_t>(summed_outcomes[k])] = raw.a[k];
+      summed_weight += raw.a[k];
+    }
+    look.p_outcome[static_cast<std::size_t>(c)] = raw.w - summed_weight;
 
     // The cells outside the tables' support see the outside law.
     auto& a = look.p_outcome;
-    const double w_out = t.weight - raw.w_in;
-    double summed = 0.0;
-    for (int k = 0; k < outcomes; ++k) {
-      if (k != c) summed += a[static_cast<std::size_t>(k)];
-    }
-    a[static_cast<std::size_t>(c)] = raw.w_in - summed;
+    const double w_out = t.weight - raw.w;
     for (int k = 0; k < outcomes; ++k) a[static_cast<std::size_t>(k)] += lik.outside(k) * w_out;
-    double b_total = t.weight_log_weight - (raw.wh_in + lik.outside_outcome_entropy() * w_out);
+    double b_total = t.weight_log_weight - (raw.wh + lik.outside_outcome_entropy() * w_out);
 
     // The destination holds the source with probability p_found and emits no outcome.
     const DestinationCell d = destination_cell(b, dest);

@@ -196,7 +196,7 @@ TEST_F(CheckpointTest, AnUnwritablePathIsRefused) {
 // throws, as a full disk would make it) and resumed from its checkpoint gives exactly
 // the records of an uninterrupted run.
 TEST_F(CheckpointTest, ARunStoppedMidwayAndResumedEqualsAnUninterruptedOne) {
-  const Scenario scenario = make_lattice_scenario({.start = {2, 15}});
+  const Scenario scenario = make_lattice_scenario({.wind = {}, .start = {2, 15}});
   const auto policy = policies::builtin_registry().create("cone");
   EvaluatorOptions options;
   options.seed = 11;

@@ -15,7 +15,7 @@ namespace olfsearch::eval {
 namespace {
 
 struct Fixture {
-  Scenario scenario = make_lattice_scenario({.start = {-3, 12}});
+  Scenario scenario = make_lattice_scenario({.wind = {}, .start = {-3, 12}});
   std::unique_ptr<policies::Policy> policy = policies::builtin_registry().create("pruned:p_c=0.05");
   EvaluatorOptions options{.seed = 21, .threads = 2};
 };

@@ -62,7 +62,9 @@ TEST(ConePolicy, VisitsEverySiteOfTheConeOnceRowByRowOneStepPerSite) {
     const int row = p.y - s.y;
     EXPECT_LE(std::abs(s.x - p.x), row) << plume::to_string(s) << " lies outside the cone";
     EXPECT_TRUE(seen.insert(s).second) << plume::to_string(s) << " visited twice";
-    if (i > 1) EXPECT_GE(row, p.y - path[i - 1].y) << "went back downwind";
+    if (i > 1) {
+      EXPECT_GE(row, p.y - path[i - 1].y) << "went back downwind";
+    }
   }
   EXPECT_EQ(seen.size(), static_cast<std::size_t>((kRows + 1) * (kRows + 1)));
 }

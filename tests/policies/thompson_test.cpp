@@ -38,7 +38,9 @@ TEST(DrawSource, DrawsSitesWithTheirPosteriorMass) {
     } else {
       observed[0] += counts[x];
       expected[0] += m;
-      if (m == 0.0) EXPECT_EQ(counts[x], 0) << "a cell without mass was drawn at x = " << x;
+      if (m == 0.0) {
+        EXPECT_EQ(counts[x], 0) << "a cell without mass was drawn at x = " << x;
+      }
     }
   }
   const double stat = olfsearch::testing::chi_square_statistic(observed, expected);
