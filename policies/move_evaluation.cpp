@@ -337,32 +337,63 @@ void look_at_expected_entropy(const BeliefView& b, const BeliefTotals& t, std::s
   }
   const auto tables = summed_outcomes.size();
 
-  // Destination j's sums of w L_k, for the summed outcomes in order, at sums_of[j].a.
-  std::vector<double> summed(destinations.size() * tables, 0.0);
-  std::vector<kernels::EntropySums> sums_of(destinations.size());
-  for (std::size_t j = 0; j < destinations.size(); ++j) sums_of[j].a = summed.data() + j * tables;
+  // Destination j's sums of w L_k for the summed outcomes in order, of w, and of w H_obs.
+  const std::size_t n_dest = destinations.size();
+  if (n_dest > static_cast<std::size_t>(kernels::kMostDestinations)) {
+    throw std::invalid_argument("look_at_expected_entropy: " + std::to_string(n_dest) + " destinations, at most " +
+                                std::to_string(kernels::kMostDestinations));
+  }
+  kernels::EntropySumsStore sums(static_cast<int>(n_dest), static_cast<int>(tables));
 
-  // Row by row, every destination at each row: neighbouring destinations read the same
-  // or adjacent table rows, so each table row comes from memory once per decision and is
-  // read from cache for the other destinations and the next posterior rows.
+  // Table row by table row, with every destination at once: the destinations are
+  // neighbours, so each sees the same table row, from a posterior row of its own, and the
+  // kernel loads each table entry once for all of them. Each destination still meets its
+  // posterior rows in order.
   const auto& box = b.shape->box();
+  const auto& tbox = lik.box();
   const auto width = static_cast<std::size_t>(box.width());
   std::vector<const double*> tables_of(tables);
   for (std::size_t k = 0; k < tables; ++k) tables_of[k] = lik.table(summed_outcomes[k]);
-  std::vector<int> to_cell(destinations.size());
-  for (std::size_t j = 0; j < destinations.size(); ++j) to_cell[j] = to_cell_of(b, destinations[j]);
+  std::vector<int> to_cell(n_dest);
+  for (std::size_t j = 0; j < n_dest; ++j) to_cell[j] = to_cell_of(b, destinations[j]);
   std::vector<const double*> like(tables);
-  for (std::size_t r = 0; r < b.segments->size(); ++r) {
-    const auto seg = (*b.segments)[r];
-    if (seg.hi < seg.lo) continue;
-    const auto row = row_site(box, r);
-    for (std::size_t j = 0; j < destinations.size(); ++j) {
-      const TableRun run = table_run(lik, seg, r, width, row, destinations[j], to_cell[j]);
-      if (run.n == 0) continue;
-      for (std::size_t k = 0; k < tables; ++k) like[k] = tables_of[k] + run.entry;
-      const kernels::EntropyRun sums_run{b.weights + run.cell, lik.outcome_entropy_table() + run.entry, like.data(),
-                                         static_cast<int>(tables), run.n};
-      kernels::add_entropy_sums(sums_run, sums_of[j]);
+  std::array<const double*, kernels::kMostDestinations> w_of{};
+  std::array<std::ptrdiff_t, kernels::kMostDestinations> lo{};
+  std::array<std::ptrdiff_t, kernels::kMostDestinations> hi{};
+  // Only the table rows some destination sees from inside the box.
+  const auto [y_lo, y_hi] = std::minmax_element(destinations.begin(), destinations.end(),
+                                                [](plume::Site p, plume::Site q) { return p.y < q.y; });
+  const auto [z_lo, z_hi] = std::minmax_element(destinations.begin(), destinations.end(),
+                                                [](plume::Site p, plume::Site q) { return p.z < q.z; });
+  const int ey_first = n_dest == 0 ? 0 : std::max(tbox.lo.y, box.lo.y - y_hi->y);
+  const int ey_last = n_dest == 0 ? -1 : std::min(tbox.hi.y, box.hi.y - y_lo->y);
+  const int ez_first = n_dest == 0 ? 0 : std::max(tbox.lo.z, box.lo.z - z_hi->z);
+  const int ez_last = n_dest == 0 ? -1 : std::min(tbox.hi.z, box.hi.z - z_lo->z);
+  const auto rows = static_cast<std::size_t>(box.rows());
+  for (int ez = ez_first; ez <= ez_last; ++ez) {
+    for (int ey = ey_first; ey <= ey_last; ++ey) {
+      const inference::Likelihood::TableRow table_row = lik.table_row(ey, ez);
+      bool any = false;
+      for (std::size_t j = 0; j < n_dest; ++j) {
+        lo[j] = 0;
+        hi[j] = -1;
+        const int y = ey + destinations[j].y;
+        const int z = ez + destinations[j].z;
+        if (y < box.lo.y || y > box.hi.y || z < box.lo.z || z > box.hi.z) continue;
+        const std::size_t r = static_cast<std::size_t>(z - box.lo.z) * rows + static_cast<std::size_t>(y - box.lo.y);
+        const auto seg = (*b.segments)[r];
+        lo[j] = std::max(seg.lo - to_cell[j], table_row.support.lo);
+        hi[j] = std::min(seg.hi - to_cell[j], table_row.support.hi);
+        if (hi[j] < lo[j]) continue;
+        w_of[j] = b.weights + r * width + static_cast<std::size_t>(lo[j] + to_cell[j]);
+        any = true;
+      }
+      if (!any) continue;
+      for (std::size_t k = 0; k < tables; ++k) like[k] = tables_of[k] + table_row.offset;
+      const kernels::SharedRow row{like.data(), lik.outcome_entropy_table() + table_row.offset,
+                                   static_cast<int>(tables), static_cast<int>(n_dest), w_of.data(), lo.data(),
+                                   hi.data()};
+      kernels::add_entropy_sums(row, sums.sums());
     }
   }
 
@@ -371,19 +402,23 @@ void look_at_expected_entropy(const BeliefView& b, const BeliefTotals& t, std::s
     MoveLook& look = out[j];
     look.p_outcome.assign(static_cast<std::size_t>(outcomes), 0.0);
     look.entropy_after.clear();
-    const kernels::EntropySums& raw = sums_of[j];
+    const int dj = static_cast<int>(j);
+    const int q = static_cast<int>(tables);
+    const double w_in = sums.total(dj, q);
+    const double wh_in = sums.total(dj, q + 1);
     double summed_weight = 0.0;
     for (std::size_t k = 0; k < tables; ++k) {
-      look.p_outcome[static_cast<std::size_t>(summed_outcomes[k])] = raw.a[k];
-      summed_weight += raw.a[k];
+      const double a_k = sums.total(dj, static_cast<int>(k));
+      look.p_outcome[static_cast<std::size_t>(summed_outcomes[k])] = a_k;
+      summed_weight += a_k;
     }
-    look.p_outcome[static_cast<std::size_t>(c)] = raw.w - summed_weight;
+    look.p_outcome[static_cast<std::size_t>(c)] = w_in - summed_weight;
 
     // The cells outside the tables' support see the outside law.
     auto& a = look.p_outcome;
-    const double w_out = t.weight - raw.w;
+    const double w_out = t.weight - w_in;
     for (int k = 0; k < outcomes; ++k) a[static_cast<std::size_t>(k)] += lik.outside(k) * w_out;
-    double b_total = t.weight_log_weight - (raw.wh + lik.outside_outcome_entropy() * w_out);
+    double b_total = t.weight_log_weight - (wh_in + lik.outside_outcome_entropy() * w_out);
 
     // The destination holds the source with probability p_found and emits no outcome.
     const DestinationCell d = destination_cell(b, dest);
