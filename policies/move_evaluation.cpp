@@ -325,51 +325,49 @@ void look_at(const BeliefView& b, const BeliefTotals& t, std::span<const plume::
   for (std::size_t j = 0; j < destinations.size(); ++j) finish_look(b, t, destinations[j], raw[j], out[j]);
 }
 
-void look_at_expected_entropy(const BeliefView& b, const BeliefTotals& t, std::span<const plume::Site> destinations,
-                              std::span<MoveLook> out) {
-  require_one_look_per_destination("look_at_expected_entropy", destinations.size(), out.size());
-  const auto& lik = b.shape->likelihood();
-  const int outcomes = lik.outcome_count();
-  const int c = complement_outcome(lik);
-  std::vector<int> summed_outcomes;
+namespace {
+
+// The outcomes an expected entropy sums, in order: every one but the complement c.
+std::vector<int> summed_outcomes(int outcomes, int c) {
+  std::vector<int> summed;
   for (int k = 0; k < outcomes; ++k) {
-    if (k != c) summed_outcomes.push_back(k);
+    if (k != c) summed.push_back(k);
   }
-  const auto tables = summed_outcomes.size();
+  return summed;
+}
 
-  // Destination j's sums of w L_k for the summed outcomes in order, of w, and of w H_obs.
-  const std::size_t n_dest = destinations.size();
-  if (n_dest > static_cast<std::size_t>(kernels::kMostDestinations)) {
-    throw std::invalid_argument("look_at_expected_entropy: " + std::to_string(n_dest) + " destinations, at most " +
-                                std::to_string(kernels::kMostDestinations));
-  }
-  kernels::EntropySumsStore sums(static_cast<int>(n_dest), static_cast<int>(tables));
-
-  // Table row by table row, with every destination at once: the destinations are
-  // neighbours, so each sees the same table row, from a posterior row of its own, and the
-  // kernel loads each table entry once for all of them. Each destination still meets its
-  // posterior rows in order.
+// Adds to `sums` every destination's sums over the table runs of the belief: table row by
+// table row, with every destination at once. The destinations are neighbours, so each sees
+// the same table row, from a posterior row of its own, and the kernel loads each table
+// entry once for all of them. Each destination still meets its posterior rows in order.
+void add_table_rows(const BeliefView& b, std::span<const plume::Site> destinations, const std::vector<int>& summed,
+                    kernels::EntropySumsStore& sums) {
+  const auto& lik = b.shape->likelihood();
   const auto& box = b.shape->box();
   const auto& tbox = lik.box();
   const auto width = static_cast<std::size_t>(box.width());
-  std::vector<const double*> tables_of(tables);
-  for (std::size_t k = 0; k < tables; ++k) tables_of[k] = lik.table(summed_outcomes[k]);
+  const auto rows = static_cast<std::size_t>(box.rows());
+  const std::size_t n_dest = destinations.size();
+  if (n_dest == 0) return;
+  std::vector<const double*> tables_of(summed.size());
+  for (std::size_t k = 0; k < summed.size(); ++k) tables_of[k] = lik.table(summed[k]);
   std::vector<int> to_cell(n_dest);
   for (std::size_t j = 0; j < n_dest; ++j) to_cell[j] = to_cell_of(b, destinations[j]);
-  std::vector<const double*> like(tables);
-  std::array<const double*, kernels::kMostDestinations> w_of{};
-  std::array<std::ptrdiff_t, kernels::kMostDestinations> lo{};
-  std::array<std::ptrdiff_t, kernels::kMostDestinations> hi{};
+
   // Only the table rows some destination sees from inside the box.
   const auto [y_lo, y_hi] = std::minmax_element(destinations.begin(), destinations.end(),
                                                 [](plume::Site p, plume::Site q) { return p.y < q.y; });
   const auto [z_lo, z_hi] = std::minmax_element(destinations.begin(), destinations.end(),
                                                 [](plume::Site p, plume::Site q) { return p.z < q.z; });
-  const int ey_first = n_dest == 0 ? 0 : std::max(tbox.lo.y, box.lo.y - y_hi->y);
-  const int ey_last = n_dest == 0 ? -1 : std::min(tbox.hi.y, box.hi.y - y_lo->y);
-  const int ez_first = n_dest == 0 ? 0 : std::max(tbox.lo.z, box.lo.z - z_hi->z);
-  const int ez_last = n_dest == 0 ? -1 : std::min(tbox.hi.z, box.hi.z - z_lo->z);
-  const auto rows = static_cast<std::size_t>(box.rows());
+  const int ey_first = std::max(tbox.lo.y, box.lo.y - y_hi->y);
+  const int ey_last = std::min(tbox.hi.y, box.hi.y - y_lo->y);
+  const int ez_first = std::max(tbox.lo.z, box.lo.z - z_hi->z);
+  const int ez_last = std::min(tbox.hi.z, box.hi.z - z_lo->z);
+
+  std::vector<const double*> like(summed.size());
+  std::array<const double*, kernels::kMostDestinations> w_of{};
+  std::array<std::ptrdiff_t, kernels::kMostDestinations> lo{};
+  std::array<std::ptrdiff_t, kernels::kMostDestinations> hi{};
   for (int ez = ez_first; ez <= ez_last; ++ez) {
     for (int ey = ey_first; ey <= ey_last; ++ey) {
       const inference::Likelihood::TableRow table_row = lik.table_row(ey, ez);
@@ -389,63 +387,86 @@ void look_at_expected_entropy(const BeliefView& b, const BeliefTotals& t, std::s
         any = true;
       }
       if (!any) continue;
-      for (std::size_t k = 0; k < tables; ++k) like[k] = tables_of[k] + table_row.offset;
+      for (std::size_t k = 0; k < summed.size(); ++k) like[k] = tables_of[k] + table_row.offset;
       const kernels::SharedRow row{like.data(), lik.outcome_entropy_table() + table_row.offset,
-                                   static_cast<int>(tables), static_cast<int>(n_dest), w_of.data(), lo.data(),
+                                   static_cast<int>(summed.size()), static_cast<int>(n_dest), w_of.data(), lo.data(),
                                    hi.data()};
       kernels::add_entropy_sums(row, sums.sums());
     }
   }
+}
 
+// Destination j's look from its sums: the complement outcome, the cells outside the
+// tables' support and the destination's own cell added, raw sums turned into probabilities.
+void finish_expected_entropy(const BeliefView& b, const BeliefTotals& t, plume::Site dest,
+                             const kernels::EntropySumsStore& sums, int j, const std::vector<int>& summed, int c,
+                             MoveLook& look) {
+  const auto& lik = b.shape->likelihood();
+  const int outcomes = lik.outcome_count();
+  auto& a = look.p_outcome;
+  a.assign(static_cast<std::size_t>(outcomes), 0.0);
+  look.entropy_after.clear();
+  const int q = static_cast<int>(summed.size());
+  const double w_in = sums.total(j, q);
+  const double wh_in = sums.total(j, q + 1);
+  double summed_weight = 0.0;
+  for (int k = 0; k < q; ++k) {
+    const double a_k = sums.total(j, k);
+    a[static_cast<std::size_t>(summed[static_cast<std::size_t>(k)])] = a_k;
+    summed_weight += a_k;
+  }
+  a[static_cast<std::size_t>(c)] = w_in - summed_weight;
+
+  // The cells outside the tables' support see the outside law.
+  const double w_out = t.weight - w_in;
+  for (int k = 0; k < outcomes; ++k) a[static_cast<std::size_t>(k)] += lik.outside(k) * w_out;
+  double b_total = t.weight_log_weight - (wh_in + lik.outside_outcome_entropy() * w_out);
+
+  // The destination holds the source with probability p_found and emits no outcome.
+  const DestinationCell d = destination_cell(b, dest);
+  const double w_dest = d.weight;
+  if (w_dest > 0.0) {
+    double h_dest = 0.0;
+    for (int k = 0; k < outcomes; ++k) {
+      const double like_dest = lik.probability(k, {0, 0, 0});
+      a[static_cast<std::size_t>(k)] -= w_dest * like_dest;
+      if (like_dest > 0.0) h_dest -= like_dest * std::log(like_dest);
+    }
+    b_total -= w_dest * (b.log_weights[d.cell] - h_dest);
+  }
+
+  // Raw sums -> probabilities: pi = c w, log pi = log w + log c.
+  const double scale = b.scale;
+  const double log_scale = std::log(scale);
+  double p_total = 0.0;
+  double a_log_a = 0.0;
+  for (double& p : a) {
+    p = std::max(0.0, scale * p);
+    p_total += p;
+    if (p > 0.0) a_log_a += p * std::log(p);
+  }
+  look.p_found = scale * w_dest;
+  // E = sum_k A_k log A_k - sum_k B_k; rounding can leave it a hair below 0.
+  look.expected_entropy = std::max(0.0, a_log_a - (scale * b_total + log_scale * p_total));
+}
+
+}  // namespace
+
+void look_at_expected_entropy(const BeliefView& b, const BeliefTotals& t, std::span<const plume::Site> destinations,
+                              std::span<MoveLook> out) {
+  require_one_look_per_destination("look_at_expected_entropy", destinations.size(), out.size());
+  if (destinations.size() > static_cast<std::size_t>(kernels::kMostDestinations)) {
+    throw std::invalid_argument("look_at_expected_entropy: " + std::to_string(destinations.size()) +
+                                " destinations, at most " + std::to_string(kernels::kMostDestinations));
+  }
+  const auto& lik = b.shape->likelihood();
+  const int c = complement_outcome(lik);
+  const std::vector<int> summed = summed_outcomes(lik.outcome_count(), c);
+  // Destination j's sums of w L_k for the summed outcomes in order, of w, and of w H_obs.
+  kernels::EntropySumsStore sums(static_cast<int>(destinations.size()), static_cast<int>(summed.size()));
+  add_table_rows(b, destinations, summed, sums);
   for (std::size_t j = 0; j < destinations.size(); ++j) {
-    const plume::Site dest = destinations[j];
-    MoveLook& look = out[j];
-    look.p_outcome.assign(static_cast<std::size_t>(outcomes), 0.0);
-    look.entropy_after.clear();
-    const int dj = static_cast<int>(j);
-    const int q = static_cast<int>(tables);
-    const double w_in = sums.total(dj, q);
-    const double wh_in = sums.total(dj, q + 1);
-    double summed_weight = 0.0;
-    for (std::size_t k = 0; k < tables; ++k) {
-      const double a_k = sums.total(dj, static_cast<int>(k));
-      look.p_outcome[static_cast<std::size_t>(summed_outcomes[k])] = a_k;
-      summed_weight += a_k;
-    }
-    look.p_outcome[static_cast<std::size_t>(c)] = w_in - summed_weight;
-
-    // The cells outside the tables' support see the outside law.
-    auto& a = look.p_outcome;
-    const double w_out = t.weight - w_in;
-    for (int k = 0; k < outcomes; ++k) a[static_cast<std::size_t>(k)] += lik.outside(k) * w_out;
-    double b_total = t.weight_log_weight - (wh_in + lik.outside_outcome_entropy() * w_out);
-
-    // The destination holds the source with probability p_found and emits no outcome.
-    const DestinationCell d = destination_cell(b, dest);
-    const double w_dest = d.weight;
-    if (w_dest > 0.0) {
-      double h_dest = 0.0;
-      for (int k = 0; k < outcomes; ++k) {
-        const double like_dest = lik.probability(k, {0, 0, 0});
-        a[static_cast<std::size_t>(k)] -= w_dest * like_dest;
-        if (like_dest > 0.0) h_dest -= like_dest * std::log(like_dest);
-      }
-      b_total -= w_dest * (b.log_weights[d.cell] - h_dest);
-    }
-
-    // Raw sums -> probabilities: pi = c w, log pi = log w + log c.
-    const double scale = b.scale;
-    const double log_scale = std::log(scale);
-    double p_total = 0.0;
-    double a_log_a = 0.0;
-    for (double& p : a) {
-      p = std::max(0.0, scale * p);
-      p_total += p;
-      if (p > 0.0) a_log_a += p * std::log(p);
-    }
-    look.p_found = scale * w_dest;
-    // E = sum_k A_k log A_k - sum_k B_k; rounding can leave it a hair below 0.
-    look.expected_entropy = std::max(0.0, a_log_a - (scale * b_total + log_scale * p_total));
+    finish_expected_entropy(b, t, destinations[j], sums, static_cast<int>(j), summed, c, out[j]);
   }
 }
 
