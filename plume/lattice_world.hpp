@@ -44,6 +44,7 @@ class LatticeWorld : public World {
     const long dy = from.y - to.y;
     return dx > dy ? dx : dy;
   }
+  RowSteps min_steps_along_row(Site from, int y, int /*z*/) const override { return {0, from.y - y}; }
 
   const PlumeParams& params() const { return sampler_.params(); }
   Site start() const { return start_; }

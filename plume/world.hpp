@@ -54,6 +54,25 @@ class World {
   // weigh distance with it). The default counts unit steps along one axis at a time
   // (Manhattan); the lattice allows diagonal steps upwind.
   virtual long min_steps(Site from, Site to) const { return (to - from).manhattan(); }
+
+  // min_steps from `from` to every site of row (y, z) at once, as max(|x - from.x| + a, b):
+  // what a planner sums over a row without a call per site. Every world's distance has
+  // this form along a row (Manhattan: a = |dy| + |dz|, b = 0; the lattice's diagonal
+  // steps: a = 0, b = dy); a world that overrides min_steps overrides this to match
+  // (tested site by site against min_steps).
+  struct RowSteps {
+    long a = 0;
+    long b = 0;
+    long at(long dx) const {
+      const long d = (dx < 0 ? -dx : dx) + a;
+      return d > b ? d : b;
+    }
+  };
+  virtual RowSteps min_steps_along_row(Site from, int y, int z) const {
+    const long dy = y > from.y ? y - from.y : from.y - y;
+    const long dz = z > from.z ? z - from.z : from.z - z;
+    return {dy + dz, 0};
+  }
 };
 
 }  // namespace olfsearch::plume

@@ -500,14 +500,17 @@ DistanceLook expected_steps(const BeliefView& b, const plume::World& world, plum
     const auto seg = segments[r];
     if (seg.hi < seg.lo) continue;
     const auto row = row_site(box, r);
-    for (int i = seg.lo; i <= seg.hi; ++i) {
-      const double w = b.weights[r * width + static_cast<std::size_t>(i)];
-      if (w <= 0.0) continue;
-      const plume::Site s{box.lo.x + i, row.y, row.z};
-      if (!world.can_reach(s, destination)) continue;
-      mass += w;
-      steps += w * static_cast<double>(world.min_steps(destination, s));
-    }
+    // Reachability is asked per row, as in stranded_mass().
+    if (!world.can_reach({box.lo.x + seg.lo, row.y, row.z}, destination)) continue;
+    const plume::World::RowSteps along = world.min_steps_along_row(destination, row.y, row.z);
+    const auto n = static_cast<Eigen::Index>(seg.hi - seg.lo + 1);
+    const ConstSegment w(b.weights + r * width + static_cast<std::size_t>(seg.lo), n);
+    // dx = x - destination.x over the segment: integers, exact in doubles.
+    const double dx_lo = static_cast<double>(box.lo.x + seg.lo - destination.x);
+    const auto dx = Eigen::ArrayXd::LinSpaced(n, dx_lo, dx_lo + static_cast<double>(n - 1));
+    const auto row_steps = (dx.abs() + static_cast<double>(along.a)).max(static_cast<double>(along.b));
+    mass += w.sum();
+    steps += (w * row_steps).sum();
   }
   DistanceLook look;
   look.reachable_mass = mass * b.scale;

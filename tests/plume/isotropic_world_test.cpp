@@ -245,6 +245,23 @@ TEST(IsotropicWorld, IsDeterministicGivenItsStream) {
   }
 }
 
+TEST(IsotropicWorld, RowStepsAgreeWithMinStepsAtEverySite) {
+  for (const int dims : {1, 2, 3}) {
+    const IsotropicWorld world(make(dims, 1.0, 7, 3));
+    const Site from = dims == 1 ? Site{3, 0, 0} : dims == 2 ? Site{3, 2, 0} : Site{3, 2, 5};
+    const int y_hi = dims >= 2 ? 6 : 0;
+    const int z_hi = dims == 3 ? 6 : 0;
+    for (int z = 0; z <= z_hi; ++z) {
+      for (int y = 0; y <= y_hi; ++y) {
+        const World::RowSteps along = world.min_steps_along_row(from, y, z);
+        for (int x = 0; x <= 6; ++x) {
+          EXPECT_EQ(along.at(x - from.x), world.min_steps(from, Site{x, y, z})) << dims << "-D " << x << "," << y;
+        }
+      }
+    }
+  }
+}
+
 TEST(IsotropicWorld, CanAlwaysReachTheSource) {
   const IsotropicWorld world(make(2, 1.0));
   EXPECT_TRUE(world.can_reach({0, 0, 0}, {18, 18, 0}));

@@ -101,6 +101,17 @@ TEST(LatticeWorld, CountsDiagonalUpwindStepsAsOneMove) {
   EXPECT_EQ(world.min_steps(Site{0, 10}, Site{6, 9}), 6);   // one diagonal, five crosswind
 }
 
+TEST(LatticeWorld, RowStepsAgreeWithMinStepsAtEverySite) {
+  const LatticeWorld world(PlumeParams{}, Site{0, 10});
+  const Site from{2, 10};
+  for (int y = 0; y <= 10; ++y) {
+    const World::RowSteps along = world.min_steps_along_row(from, y, 0);
+    for (int x = -15; x <= 15; ++x) {
+      EXPECT_EQ(along.at(x - from.x), world.min_steps(from, Site{x, y})) << "x " << x << " y " << y;
+    }
+  }
+}
+
 TEST(LatticeWorld, FirstContactIsAHitAtTheStartWithTheConditionalDirection) {
   constexpr double kAlpha =
       1e-3;  // the chi-square test fails for a correct world with this probability
