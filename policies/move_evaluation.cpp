@@ -380,10 +380,12 @@ void add_table_rows(const BeliefView& b, std::span<const plume::Site> destinatio
         if (y < box.lo.y || y > box.hi.y || z < box.lo.z || z > box.hi.z) continue;
         const std::size_t r = static_cast<std::size_t>(z - box.lo.z) * rows + static_cast<std::size_t>(y - box.lo.y);
         const auto seg = (*b.segments)[r];
-        lo[j] = std::max(seg.lo - to_cell[j], table_row.support.lo);
-        hi[j] = std::min(seg.hi - to_cell[j], table_row.support.hi);
-        if (hi[j] < lo[j]) continue;
-        w_of[j] = b.weights + r * width + static_cast<std::size_t>(lo[j] + to_cell[j]);
+        if (seg.hi < seg.lo) continue;
+        const TableRun run = table_run(lik, seg, r, width, {y, z}, destinations[j], to_cell[j]);
+        if (run.n == 0) continue;
+        lo[j] = static_cast<std::ptrdiff_t>(run.entry - table_row.offset);
+        hi[j] = lo[j] + run.n - 1;
+        w_of[j] = b.weights + run.cell;
         any = true;
       }
       if (!any) continue;
