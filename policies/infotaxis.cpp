@@ -26,6 +26,10 @@ InfotaxisPolicy::InfotaxisPolicy() {
                        "nats added per unit of posterior mass a move strands for good (0 = plain infotaxis)"});
   parameters_.declare({"strand_cap", 1.0, 0.0, 1.0,
                        "moves stranding more posterior mass than this are ruled out (1 = no cap)"});
+  parameters_.declare({"strand_budget", 1.0, 0.0, 1.0,
+                       "posterior mass the episode's moves may strand in all; a move overspending it is ruled out (1 = none)"});
+  parameters_.declare({"stall_gain", 1e-3, 0.0, 10.0,
+                       "under a spent strand budget, a move teaching fewer nats than this gives way to a step toward the row's nearest live cell"});
   parameters_.declare({"distance_weight", 0.0, 0.0, 10.0,
                        "nats added per expected step from the destination to a reachable source"});
   parameters_.declare({"horizon", 1.0, 1.0, 4.0,
@@ -35,13 +39,14 @@ InfotaxisPolicy::InfotaxisPolicy() {
 }
 
 InfotaxisPolicy::Settings InfotaxisPolicy::settings() const {
-  return {get("strand_price"), get("strand_cap"), get("distance_weight"),
+  return {get("strand_price"), get("strand_cap"), get("strand_budget"), get("stall_gain"), get("distance_weight"),
           static_cast<int>(get("horizon")), get("discount")};
 }
 
 void InfotaxisPolicy::reset(const EpisodeStart& start) {
   world_ = start.world;
   scores_.clear();
+  spent_ = 0.0;
 }
 
 Decision InfotaxisPolicy::act(const Knowledge& k) {
@@ -49,6 +54,7 @@ Decision InfotaxisPolicy::act(const Knowledge& k) {
   world_ = k.world;
   const Settings s = settings();
   best_value(BeliefView::of(*k.posterior), k.position, s.horizon, s, &scores_, &chosen_);
+  spent_ += scores_[chosen_].newly_stranded;
   return Decision::go(scores_[chosen_].move);
 }
 
@@ -61,6 +67,13 @@ double InfotaxisPolicy::best_value(const BeliefView& b, plume::Site from, int de
   if (scratch_.size() < level) scratch_.resize(level);
 
   const BeliefTotals t = totals(b);
+  // The budget rules the move actually made, so only the root of the tree spends it.
+  const bool root = scores != nullptr;
+  const bool budgeted = root && s.strand_budget < 1.0;
+  const bool strands = s.strand_price > 0.0 || s.strand_cap < 1.0 || budgeted;
+  const double already = budgeted ? stranded_mass(b, *world_, from) : 0.0;
+  // Rounding in the sums must not rule out a move that strands nothing new.
+  const double left = s.strand_budget - spent_ + 1e-12;
   std::vector<Scored> local;
   std::vector<Scored>& out = scores != nullptr ? *scores : local;
   out.clear();
@@ -79,10 +92,14 @@ double InfotaxisPolicy::best_value(const BeliefView& b, plume::Site from, int de
 
     Scored x{m, dest, 0.0, look.expected_entropy, 0.0, true};
     double cost = look.expected_entropy;
-    if (s.strand_price > 0.0 || s.strand_cap < 1.0) {
+    if (strands) {
       x.stranded = stranded_mass(b, *world_, dest);
       cost += s.strand_price * x.stranded;
       x.allowed = x.stranded <= s.strand_cap;
+      if (budgeted) {
+        x.newly_stranded = std::max(0.0, x.stranded - already);
+        x.allowed = x.allowed && x.newly_stranded <= left;
+      }
     }
     if (s.distance_weight > 0.0) cost += s.distance_weight * expected_steps(b, *world_, dest).mean_steps;
 
@@ -160,8 +177,50 @@ double InfotaxisPolicy::best_value(const BeliefView& b, plume::Site from, int de
     const double vb = any_allowed ? out[best].value : out[best].stranded;
     if (better(vi, vb)) best = i;
   }
+  if (budgeted) {
+    const std::size_t sweep = sweep_move(b, from, t, out, best, s);
+    if (sweep < out.size()) best = sweep;
+  }
   if (chosen != nullptr) *chosen = best;
   return out[best].value;
+}
+
+// The budget's stall: every move out of the row would overspend, and the move chosen
+// teaches (almost) nothing, typically outside the plume with the row's own mass
+// unresolved: the planner would stay, or pace between visited cells, for ever. Only
+// visiting the row's live cells resolves that mass, so the planner steps along the row
+// toward the nearest one (the lower x on a tie). out.size() when not stalled.
+std::size_t InfotaxisPolicy::sweep_move(const BeliefView& b, plume::Site from, const BeliefTotals& t,
+                                        const std::vector<Scored>& scores, std::size_t chosen,
+                                        const Settings& s) const {
+  if (s.stall_gain <= 0.0) return scores.size();
+  const auto leaves_row = [](const Scored& x) { return x.move.dy() != 0 || x.move.dz() != 0; };
+  const bool blocked = std::any_of(scores.begin(), scores.end(), leaves_row) &&
+                       std::none_of(scores.begin(), scores.end(),
+                                    [&](const Scored& x) { return leaves_row(x) && x.allowed; });
+  if (!blocked) return scores.size();
+  // H = -sum pi log pi with pi = c w and c sum w = 1.
+  const double c = b.scale;
+  const double entropy = -(c * t.weight_log_weight + std::log(c) * c * t.weight);
+  if (entropy - scores[chosen].expected_entropy >= s.stall_gain) return scores.size();
+
+  const auto& box = b.shape->box();
+  if (from.y < box.lo.y || from.y > box.hi.y || from.z < box.lo.z || from.z > box.hi.z) return scores.size();
+  const auto r = b.shape->row_index(from.y, from.z);
+  const auto seg = (*b.segments)[r];
+  const double* row = b.weights + r * static_cast<std::size_t>(box.width());
+  const int here = from.x - box.lo.x;
+  int step = 0;
+  for (int d = 1; step == 0 && (here - d >= seg.lo || here + d <= seg.hi); ++d) {
+    if (here - d >= seg.lo && here - d <= seg.hi && row[here - d] > 0.0) step = -1;
+    else if (here + d >= seg.lo && here + d <= seg.hi && row[here + d] > 0.0) step = 1;
+  }
+  if (step == 0) return scores.size();
+  for (std::size_t i = 0; i < scores.size(); ++i) {
+    const plume::Move m = scores[i].move;
+    if (m.dx() == step && m.dy() == 0 && m.dz() == 0 && scores[i].allowed) return i;
+  }
+  return scores.size();
 }
 
 }  // namespace olfsearch::policies

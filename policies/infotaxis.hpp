@@ -13,6 +13,12 @@
 //                    probability that it strands the source); 0 = ignore.
 //   strand_cap       moves that would strand more than this mass are ruled out (unless
 //                    every move would: then the one that strands least); 1 = no cap.
+//   strand_budget    the posterior mass the episode's moves may strand, summed over its
+//                    moves (each counts what it newly strands, weighed by the posterior of
+//                    its own step); a move that would overspend is ruled out. The sum's
+//                    expectation is the probability of stranding the source, so the budget
+//                    bounds the miss rate wherever the search starts; 1 = no budget. Moves
+//                    that strand nothing new (crosswind, stay) are always within it.
 //   distance_weight  nats added per expected step from the destination to a reachable
 //                    source; pulls the planner toward the mass (0 = pure infotaxis).
 //   horizon          moves looked ahead, with an exhaustive tree over moves and outcomes
@@ -56,17 +62,22 @@ class InfotaxisPolicy final : public Policy {
     plume::Site destination;
     double value = 0.0;
     double expected_entropy = 0.0;
-    double stranded = 0.0;
-    bool allowed = true;  // false when strand_cap rules it out
+    double stranded = 0.0;        // all the mass out of reach from the destination
+    double newly_stranded = 0.0;  // the part of it still in reach before the move
+    bool allowed = true;  // false when strand_cap or strand_budget rules it out
   };
   const std::vector<Scored>& last_scores() const { return scores_; }
   // The index in last_scores() of the move chosen.
   std::size_t last_choice() const { return chosen_; }
+  // The strand budget this episode's moves have spent so far.
+  double budget_spent() const { return spent_; }
 
  private:
   struct Settings {
     double strand_price = 0.0;
     double strand_cap = 1.0;
+    double strand_budget = 1.0;
+    double stall_gain = 1e-3;
     double distance_weight = 0.0;
     int horizon = 1;
     double discount = 1.0;
@@ -78,6 +89,11 @@ class InfotaxisPolicy final : public Policy {
   double best_value(const BeliefView& b, plume::Site from, int depth, const Settings& s,
                     std::vector<Scored>* scores, std::size_t* chosen);
 
+  // The step along the row that ends a budget stall (see stall_gain), as an index into
+  // scores; scores.size() when the planner is not stalled.
+  std::size_t sweep_move(const BeliefView& b, plume::Site from, const BeliefTotals& t,
+                         const std::vector<Scored>& scores, std::size_t chosen, const Settings& s) const;
+
   // Scratch posteriors for the lookahead tree, one per depth level, reused across steps.
   struct Scratch {
     Eigen::ArrayXd weights;
@@ -88,6 +104,7 @@ class InfotaxisPolicy final : public Policy {
   std::vector<MoveLook> looks_;
   std::vector<Scored> scores_;
   std::size_t chosen_ = 0;
+  double spent_ = 0.0;
   const plume::World* world_ = nullptr;
 };
 

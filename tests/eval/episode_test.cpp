@@ -44,6 +44,33 @@ Scenario lattice(plume::Site start, long max_steps = 1000) {
   return make_lattice_scenario(c);
 }
 
+// The strand budget's stall (policies/infotaxis.hpp, stall_gain). Off the plume's axis a
+// planner whose budget blocks every move out of a row that still holds mass can stay, or
+// pace between visited cells, for ever. With a budget tuned on the axis (these
+// parameters, to full precision: how often the unguarded planner stalls depends sharply on
+// them), 400 searches from (10, 50) without the guard reached a 3000-step limit 61 times
+// (15%) and with it never. On these 40 episodes the count without the guard is binomial
+// with mean about 6: it is 0 with probability 0.85^40 = 1.5e-3, and not above the guarded
+// count (about 0) with little more.
+TEST(RunEpisode, TheStallGuardEndsTheBudgetsStallsOffTheAxis) {
+  const Scenario scenario = lattice({10, 50}, 3000);
+  const std::string tuned =
+      "infotaxis:strand_price=0.4190462047661784,strand_budget=0.26069280344316265,"
+      "distance_weight=0.023785708282034922";
+  const auto count_step_limits = [&](const std::string& spec) {
+    auto planner = policies::builtin_registry().create(spec);
+    int limits = 0;
+    for (std::uint64_t i = 0; i < 40; ++i) {
+      limits += run_episode(scenario, *planner, 1927618558350093866ULL, i).status == EpisodeStatus::step_limit;
+    }
+    return limits;
+  };
+  const int unguarded = count_step_limits(tuned + ",stall_gain=0");
+  const int guarded = count_step_limits(tuned);
+  EXPECT_GT(unguarded, 0);
+  EXPECT_LT(guarded, unguarded);
+}
+
 TEST(RunEpisode, FindsTheSourceAndRecordsEveryVisitedSite) {
   const Scenario scenario = lattice({0, 3});
   auto cone = policies::builtin_registry().create("cone");

@@ -3,8 +3,10 @@
 #include "policies/infotaxis.hpp"
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <span>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -206,6 +208,195 @@ TEST(Infotaxis, StrandCapRulesOutMovesThatAbandonTooMuchMass) {
     if (s.move == chosen) chosen_stranded = s.stranded;
   }
   EXPECT_LE(chosen_stranded, stay_stranded + 1e-15);
+}
+
+// The model of a lattice search as the planner believes it: the source drawn from the
+// prior of a contact at (1, 6) (exact likelihood, 12 rows deep), observations drawn from
+// the exact sampler given that source. Under it the posterior mass a move newly strands
+// is the probability that this move strands the source, so over whole searches the mean
+// of their sum is the stranding rate. The searcher goes on after stranding (it cannot
+// know), until it finds the source or reaches the step limit.
+struct BayesianSearches {
+  std::shared_ptr<const plume::LatticeWorld> world;
+  std::shared_ptr<const inference::Likelihood> likelihood;
+  Observation contact;
+  static constexpr Site kContactSite{1, 6};
+  static constexpr int kDepth = 12;
+  static constexpr long kStepLimit = 150;
+
+  BayesianSearches() {
+    const plume::PlumeParams params;
+    world = std::make_shared<const plume::LatticeWorld>(params, kContactSite, 2 * kDepth);
+    likelihood = inference::make_lattice_likelihood("exact", params, 2 * kDepth);
+    plume::Rng rng(11);
+    contact = world->sampler().first_contact(kContactSite - Site{0, 0}, rng);
+  }
+
+  struct Outcome {
+    bool stranded = false;
+    double newly_stranded_sum = 0.0;  // sum over the moves made of the mass each newly stranded
+  };
+
+  // One search; `check` sees the policy after every decision, with the budget spent before it.
+  template <class Check>
+  Outcome run(InfotaxisPolicy& policy, std::uint64_t seed, Check&& check) const {
+    inference::Posterior posterior = inference::lattice_prior(likelihood, kContactSite, contact, kDepth);
+    plume::Rng rng(seed);
+    const Site source = draw_source(posterior, rng);
+    policy.reset({world.get(), kContactSite, contact, seed});
+    Knowledge k;
+    k.world = world.get();
+    k.position = kContactSite;
+    k.posterior = &posterior;
+    Outcome out;
+    for (long step = 0; step < kStepLimit; ++step) {
+      const BeliefView view = BeliefView::of(posterior);
+      const double spent_before = policy.budget_spent();
+      const plume::Move m = policy.act(k).move;
+      check(policy, spent_before);
+      const Site dest = world->apply(k.position, m);
+      out.newly_stranded_sum +=
+          stranded_mass(view, *world, dest) - stranded_mass(view, *world, k.position);
+      k.position = dest;
+      if (dest == source) break;
+      out.stranded = out.stranded || !world->can_reach(source, dest);
+      k.observation = world->observe(source, dest, rng);
+      posterior.update(dest, k.observation);
+    }
+    return out;
+  }
+
+  static Site draw_source(const inference::Posterior& p, plume::Rng& rng) {
+    const auto& box = p.box();
+    double u = rng.uniform();
+    for (int y = box.lo.y; y <= box.hi.y; ++y) {
+      for (int x = box.lo.x; x <= box.hi.x; ++x) {
+        u -= p.mass({x, y, 0});
+        if (u < 0.0) return {x, y, 0};
+      }
+    }
+    return p.map_site();  // u left over by rounding: any live site will do
+  }
+};
+
+// Plain infotaxis strands the source often, which gives the identity power.
+TEST(Infotaxis, NewlyStrandedMassSumsToTheStrandingRateUnderTheModel) {
+  const BayesianSearches model;
+  InfotaxisPolicy plain;
+  constexpr int kSearches = 1500;
+  double strand_rate = 0.0;
+  double mean_sum = 0.0;
+  std::vector<double> gaps;  // 1{stranded} - sum, whose mean is 0
+  for (int i = 0; i < kSearches; ++i) {
+    const auto o = model.run(plain, 100 + static_cast<std::uint64_t>(i), [](const auto&, double) {});
+    strand_rate += o.stranded ? 1.0 : 0.0;
+    mean_sum += o.newly_stranded_sum;
+    gaps.push_back((o.stranded ? 1.0 : 0.0) - o.newly_stranded_sum);
+  }
+  strand_rate /= kSearches;
+  mean_sum /= kSearches;
+  double var = 0.0;
+  for (const double g : gaps) var += (g - (strand_rate - mean_sum)) * (g - (strand_rate - mean_sum));
+  var /= kSearches - 1;
+  // The gaps are independent across searches: their mean is within 4 standard errors
+  // (sample standard deviation / sqrt(n)) of 0 but for a chance of 6e-5.
+  EXPECT_GT(strand_rate, 0.05) << "too few strandings for the check to mean anything";
+  EXPECT_NEAR(strand_rate, mean_sum, 4.0 * std::sqrt(var / kSearches));
+}
+
+TEST(Infotaxis, StrandBudgetBoundsWhatTheSearchStrandsAndSoItsStrandingRate) {
+  const BayesianSearches model;
+  constexpr double kBudget = 0.05;
+  InfotaxisPolicy budgeted;
+  budgeted.set("strand_budget", kBudget);
+  constexpr int kSearches = 1500;
+  int stranded = 0;
+  int ruled_out = 0;
+  for (int i = 0; i < kSearches; ++i) {
+    const auto check = [&](const InfotaxisPolicy& p, double spent_before) {
+      const auto& scores = p.last_scores();
+      const auto& chosen = scores[p.last_choice()];
+      for (const auto& s : scores) {
+        if (s.move.dy() == 0) {
+          EXPECT_EQ(s.newly_stranded, 0.0) << "a move along the row strands nothing new";
+        }
+        EXPECT_EQ(s.allowed, spent_before + s.newly_stranded <= kBudget + 1e-12);
+        ruled_out += s.allowed ? 0 : 1;
+      }
+      EXPECT_TRUE(chosen.allowed);
+      EXPECT_DOUBLE_EQ(p.budget_spent(), spent_before + chosen.newly_stranded);
+    };
+    const auto o = model.run(budgeted, 100 + static_cast<std::uint64_t>(i), check);
+    EXPECT_LE(budgeted.budget_spent(), kBudget + 1e-12);
+    EXPECT_NEAR(o.newly_stranded_sum, budgeted.budget_spent(), 1e-12);
+    stranded += o.stranded ? 1 : 0;
+  }
+  EXPECT_GT(ruled_out, 0) << "the budget never bound";
+  // The stranding rate's expectation is at most the budget; a binomial count of n = 1500
+  // at p = 0.05 exceeds its mean by 4 standard deviations with probability below 1e-4.
+  const double sd = std::sqrt(kBudget * (1.0 - kBudget) / kSearches);
+  EXPECT_LE(static_cast<double>(stranded) / kSearches, kBudget + 4.0 * sd);
+}
+
+// With nothing left to spend, a move upwind out of a row that holds mass is ruled out;
+// when the move chosen then teaches less than stall_gain, the planner steps along its row
+// toward the row's nearest live cell instead (the only way to resolve that mass). Whether
+// that ends real stalls is tested on whole searches (tests/eval/episode_test.cpp).
+TEST(Infotaxis, AStalledBudgetSweepsTheRowTowardItsNearestLiveCell) {
+  int stalls = 0;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    // One step upwind: without a hit, the searcher's row may still hold the source. Its
+    // neighbours in the row visited too, so that no single step finds anything there.
+    const Episode e = small_episode("gauss", seed, 1);
+    inference::Posterior p = e.posterior;
+    p.exclude(e.position + plume::Move(-1, 0));
+    p.exclude(e.position + plume::Move(1, 0));
+    double row_mass = 0.0;
+    for (int x = p.box().lo.x; x <= p.box().hi.x; ++x) row_mass += p.mass({x, e.position.y, 0});
+    if (row_mass == 0.0) continue;
+    ++stalls;
+    // The nearest live cell of the row, the lower x on a tie.
+    int nearest = 0;
+    for (int d = 1; nearest == 0 && d < 100; ++d) {
+      if (p.mass({e.position.x - d, e.position.y, 0}) > 0.0) {
+        nearest = -1;
+      } else if (p.mass({e.position.x + d, e.position.y, 0}) > 0.0) {
+        nearest = 1;
+      }
+    }
+    ASSERT_NE(nearest, 0);
+    Knowledge k;
+    k.world = e.world.get();
+    k.position = e.position;
+    k.posterior = &p;
+
+    InfotaxisPolicy guarded;
+    guarded.set("strand_budget", 0.0);
+    guarded.set("stall_gain", 10.0);  // more than any one lattice observation can teach
+    guarded.reset({e.world.get(), e.position, Observation::nothing(), 2});
+    const plume::Move sweep = guarded.act(k).move;
+    for (const auto& s : guarded.last_scores()) {
+      if (s.move.dy() != 0) {
+        EXPECT_FALSE(s.allowed) << plume::to_string(s.move) << " seed " << seed;
+      }
+    }
+    EXPECT_EQ(sweep, plume::Move(nearest, 0)) << "seed " << seed;
+
+    // Without the guard the planner takes its best allowed move.
+    InfotaxisPolicy unguarded;
+    unguarded.set("strand_budget", 0.0);
+    unguarded.set("stall_gain", 0.0);
+    unguarded.reset({e.world.get(), e.position, Observation::nothing(), 2});
+    const plume::Move chosen = unguarded.act(k).move;
+    const auto& scores = unguarded.last_scores();
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& s : scores) {
+      if (s.allowed) best = std::min(best, s.value);
+    }
+    EXPECT_EQ(scores[unguarded.last_choice()].value, best) << "seed " << seed;
+    EXPECT_EQ(scores[unguarded.last_choice()].move, chosen);
+  }
+  EXPECT_GT(stalls, 5) << "too few stalled starts for the check to mean anything";
 }
 
 TEST(Infotaxis, RefusesToActWithoutAPosterior) {
