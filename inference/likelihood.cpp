@@ -1,5 +1,7 @@
 #include "inference/likelihood.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -135,6 +137,21 @@ Likelihood::Likelihood(std::string name, std::vector<plume::Observation> outcome
       c.hi = static_cast<int>(i);
     }
   }
+  even_in_y_ = tables_are_even_in_y();
+}
+
+bool Likelihood::tables_are_even_in_y() const {
+  if (box_.lo.y != -box_.hi.y) return false;
+  const auto width = static_cast<std::size_t>(box_.width());
+  for (std::size_t k = 0; k < tables_.size(); ++k) {
+    for (int ez = box_.lo.z; ez <= box_.hi.z; ++ez) {
+      for (int ey = 1; ey <= box_.hi.y; ++ey) {
+        const double* up = row(static_cast<int>(k), ey, ez);
+        if (!std::equal(up, up + width, row(static_cast<int>(k), -ey, ez))) return false;
+      }
+    }
+  }
+  return true;
 }
 
 int Likelihood::outcome_index(plume::Observation o) const {

@@ -112,6 +112,10 @@ class Likelihood {
   const double* plogp_table(int k) const { return plogp_tables_[static_cast<std::size_t>(k)].data(); }
   const double* outcome_entropy_table() const { return outcome_entropy_.data(); }
   bool has_table_row(int ey, int ez) const { return has_row(ey, ez); }
+  // Whether every table row (ey, ez) holds the same entries as row (-ey, ez), bit for bit
+  // (as the isotropic model's do: its law depends on the distance alone). A sum over
+  // sources may then add the weights of two mirrored rows first and read the table once.
+  bool even_in_y() const { return even_in_y_; }
 
  private:
   bool has_row(int ey, int ez) const {
@@ -126,6 +130,7 @@ class Likelihood {
     return has_row(ey, ez) ? tables[static_cast<std::size_t>(k)].data() + index(ey, ez) : nullptr;
   }
   [[noreturn]] void throw_outside_rows(int ey, int ez) const;
+  bool tables_are_even_in_y() const;
 
   std::string name_;
   std::vector<plume::Observation> outcomes_;
@@ -137,6 +142,7 @@ class Likelihood {
   double outside_entropy_ = 0.0;
   std::vector<Columns> supports_;  // per row, z-major as the tables
   std::vector<double> outside_;
+  bool even_in_y_ = false;
 };
 
 }  // namespace olfsearch::inference

@@ -64,9 +64,12 @@ template <int R>
 // (table entries): each table entry is loaded once for all D. Whole groups of kLanes cells
 // go to the lanes, the rest to the tails; each destination's own arithmetic is that of D
 // = 1, in the same order, whatever D.
-template <int R, int D, int K>
-[[gnu::always_inline]] inline void shared_run(const double* const* w, const double* h, const double* const* rows,
-                                              std::ptrdiff_t n, EntropySums* const* sums) {
+//
+// Fold: destination d's weight of a cell is w[d][i] + w2[d][i], the pair added first.
+template <int R, int D, int K, bool Fold>
+[[gnu::always_inline]] inline void shared_run(const double* const* w, const double* const* w2, const double* h,
+                                              const double* const* rows, std::ptrdiff_t n,
+                                              EntropySums* const* sums) {
   constexpr int G = kLanes / R;  // registers per quantity
   std::ptrdiff_t i = 0;
   if (n >= kLanes) {
@@ -86,7 +89,8 @@ template <int R, int D, int K>
         for (int k = 0; k < K; ++k) t[k] = load<R>(rows[k] + i + g * R);
         const Vec<R> hv = load<R>(h + i + g * R);
         for (int d = 0; d < D; ++d) {
-          const Vec<R> wi = load<R>(w[d] + i + g * R);
+          Vec<R> wi = load<R>(w[d] + i + g * R);
+          if constexpr (Fold) wi += load<R>(w2[d] + i + g * R);
           ws[d][g] += wi;
           whs[d][g] += wi * hv;
           for (int k = 0; k < K; ++k) a[d][k][g] += wi * t[k];
@@ -104,7 +108,7 @@ template <int R, int D, int K>
   for (int d = 0; d < D; ++d) {
     double* tail = sums[d]->tail;
     for (std::ptrdiff_t j = i; j < n; ++j) {
-      const double wj = w[d][j];
+      const double wj = Fold ? w[d][j] + w2[d][j] : w[d][j];
       for (int k = 0; k < K; ++k) tail[k] += wj * rows[k][j];
       tail[K] += wj;
       tail[K + 1] += wj * h[j];
@@ -113,41 +117,42 @@ template <int R, int D, int K>
 }
 
 // `count` (1..S) destinations' sums over the same columns, D chosen at compile time.
-template <int R, int K, int S>
-[[gnu::always_inline]] inline void shared_chunk(int count, const double* const* w, const double* h,
-                                                const double* const* rows, std::ptrdiff_t n,
+template <int R, int K, int S, bool Fold>
+[[gnu::always_inline]] inline void shared_chunk(int count, const double* const* w, const double* const* w2,
+                                                const double* h, const double* const* rows, std::ptrdiff_t n,
                                                 EntropySums* const* sums) {
   if constexpr (S >= 4) {
-    if (count == 4) return shared_run<R, 4, K>(w, h, rows, n, sums);
+    if (count == 4) return shared_run<R, 4, K, Fold>(w, w2, h, rows, n, sums);
   }
   if constexpr (S >= 3) {
-    if (count == 3) return shared_run<R, 3, K>(w, h, rows, n, sums);
+    if (count == 3) return shared_run<R, 3, K, Fold>(w, w2, h, rows, n, sums);
   }
   if constexpr (S >= 2) {
-    if (count == 2) return shared_run<R, 2, K>(w, h, rows, n, sums);
+    if (count == 2) return shared_run<R, 2, K, Fold>(w, w2, h, rows, n, sums);
   }
-  shared_run<R, 1, K>(w, h, rows, n, sums);
+  shared_run<R, 1, K, Fold>(w, w2, h, rows, n, sums);
 }
 
 // Destination d's sums over table columns from..to alone. (A function, not a lambda: a
 // lambda would not take on the instruction set of the variant it is written in.)
-template <int R, int K>
+template <int R, int K, bool Fold>
 [[gnu::always_inline]] inline void alone(const SharedRow& row, EntropySums* sums, int d, std::ptrdiff_t from,
                                          std::ptrdiff_t to) {
   if (to < from) return;
   const double* rows_at[K];
   for (int k = 0; k < K; ++k) rows_at[k] = row.like[k] + from;
   const double* w = row.w[d] + (from - row.lo[d]);
+  const double* w2 = Fold ? row.mirror[d] + (from - row.lo[d]) : nullptr;
   EntropySums* s = sums + d;
-  shared_run<R, 1, K>(&w, row.h_obs + from, rows_at, to - from + 1, &s);
+  shared_run<R, 1, K, Fold>(&w, &w2, row.h_obs + from, rows_at, to - from + 1, &s);
 }
 
 // One table row for every destination. The columns every destination sees are summed as
 // one piece (S destinations at a time: what the variant's registers hold), the columns
 // before and after them destination by destination; each destination adds its pieces in
 // column order. The pieces depend on the row alone, not on S, so neither do the sums.
-template <int R, int K, int S>
-[[gnu::always_inline]] inline void row_sums(const SharedRow& row, EntropySums* sums) {
+template <int R, int K, int S, bool Fold>
+[[gnu::always_inline]] inline void row_sums_of(const SharedRow& row, EntropySums* sums) {
   int member[kMostDestinations];
   int m = 0;
   std::ptrdiff_t lo = std::numeric_limits<std::ptrdiff_t>::min();
@@ -160,23 +165,31 @@ template <int R, int K, int S>
   }
   const double* rows_at[K];
   if (m < 2 || hi < lo) {
-    for (int c = 0; c < m; ++c) alone<R, K>(row, sums, member[c], row.lo[member[c]], row.hi[member[c]]);
+    for (int c = 0; c < m; ++c) alone<R, K, Fold>(row, sums, member[c], row.lo[member[c]], row.hi[member[c]]);
     return;
   }
-  for (int c = 0; c < m; ++c) alone<R, K>(row, sums, member[c], row.lo[member[c]], lo - 1);
+  for (int c = 0; c < m; ++c) alone<R, K, Fold>(row, sums, member[c], row.lo[member[c]], lo - 1);
   for (int k = 0; k < K; ++k) rows_at[k] = row.like[k] + lo;
   for (int first = 0; first < m; first += S) {
     const int count = std::min(S, m - first);
     const double* w_at[S];
+    const double* w2_at[S];
     EntropySums* s_at[S];
     for (int c = 0; c < count; ++c) {
       const int d = member[first + c];
       w_at[c] = row.w[d] + (lo - row.lo[d]);
+      w2_at[c] = Fold ? row.mirror[d] + (lo - row.lo[d]) : nullptr;
       s_at[c] = sums + d;
     }
-    shared_chunk<R, K, S>(count, w_at, row.h_obs + lo, rows_at, hi - lo + 1, s_at);
+    shared_chunk<R, K, S, Fold>(count, w_at, w2_at, row.h_obs + lo, rows_at, hi - lo + 1, s_at);
   }
-  for (int c = 0; c < m; ++c) alone<R, K>(row, sums, member[c], hi + 1, row.hi[member[c]]);
+  for (int c = 0; c < m; ++c) alone<R, K, Fold>(row, sums, member[c], hi + 1, row.hi[member[c]]);
+}
+
+template <int R, int K, int S>
+[[gnu::always_inline]] inline void row_sums(const SharedRow& row, EntropySums* sums) {
+  if (row.mirror != nullptr) return row_sums_of<R, K, S, true>(row, sums);
+  row_sums_of<R, K, S, false>(row, sums);
 }
 
 // Any number of tables, cell by cell into the tails, destination by destination (the
@@ -187,7 +200,7 @@ void table_by_table_sums(const SharedRow& row, EntropySums* sums) {
   for (int d = 0; d < row.destinations; ++d) {
     double* tail = sums[d].tail;
     for (std::ptrdiff_t c = row.lo[d]; c <= row.hi[d]; ++c) {
-      const double w = row.w[d][c - row.lo[d]];
+      const double w = row.w[d][c - row.lo[d]] + (row.mirror != nullptr ? row.mirror[d][c - row.lo[d]] : 0.0);
       for (int k = 0; k < q; ++k) tail[k] += w * row.like[k][c];
       tail[q] += w;
       tail[q + 1] += w * row.h_obs[c];

@@ -47,6 +47,11 @@ struct SharedRow {
   const double* const* w = nullptr;
   const std::ptrdiff_t* lo = nullptr;
   const std::ptrdiff_t* hi = nullptr;
+  // When not null, destination d sees two rows of cells through this table row, the
+  // second weighted by mirror[d] over the same columns: each cell pair's weights are added
+  // first, and the table is read once for both (a law even in y: Likelihood::even_in_y).
+  // A row of zeros stands in for a destination without a second row.
+  const double* const* mirror = nullptr;
 };
 
 // One destination's running sums, kept across rows as the kernels accumulate them:

@@ -339,63 +339,175 @@ std::vector<int> summed_outcomes(int outcomes, int c) {
 // Adds to `sums` every destination's sums over the table runs of the belief: table row by
 // table row, with every destination at once. The destinations are neighbours, so each sees
 // the same table row, from a posterior row of its own, and the kernel loads each table
-// entry once for all of them. Each destination still meets its posterior rows in order.
-void add_table_rows(const BeliefView& b, std::span<const plume::Site> destinations, const std::vector<int>& summed,
-                    kernels::EntropySumsStore& sums) {
-  const auto& lik = b.shape->likelihood();
-  const auto& box = b.shape->box();
-  const auto& tbox = lik.box();
-  const auto width = static_cast<std::size_t>(box.width());
-  const auto rows = static_cast<std::size_t>(box.rows());
-  const std::size_t n_dest = destinations.size();
-  if (n_dest == 0) return;
-  std::vector<const double*> tables_of(summed.size());
-  for (std::size_t k = 0; k < summed.size(); ++k) tables_of[k] = lik.table(summed[k]);
-  std::vector<int> to_cell(n_dest);
-  for (std::size_t j = 0; j < n_dest; ++j) to_cell[j] = to_cell_of(b, destinations[j]);
+// entry once for all of them. When the law is even in y (Likelihood::even_in_y), table rows
+// ey and -ey are one: each destination's two rows at +-ey go to the kernel as a pair whose
+// weights it adds before reading the table, which halves the products.
+class TableRowWalk {
+ public:
+  TableRowWalk(const BeliefView& b, std::span<const plume::Site> destinations, const std::vector<int>& summed,
+               kernels::EntropySumsStore& sums)
+      : b_(b),
+        lik_(b.shape->likelihood()),
+        box_(b.shape->box()),
+        width_(static_cast<std::size_t>(box_.width())),
+        rows_(static_cast<std::size_t>(box_.rows())),
+        destinations_(destinations),
+        sums_(sums),
+        tables_of_(summed.size()),
+        like_(summed.size()),
+        to_cell_(destinations.size()) {
+    for (std::size_t k = 0; k < summed.size(); ++k) tables_of_[k] = lik_.table(summed[k]);
+    for (std::size_t j = 0; j < destinations.size(); ++j) to_cell_[j] = to_cell_of(b, destinations[j]);
+  }
 
-  // Only the table rows some destination sees from inside the box.
-  const auto [y_lo, y_hi] = std::minmax_element(destinations.begin(), destinations.end(),
-                                                [](plume::Site p, plume::Site q) { return p.y < q.y; });
-  const auto [z_lo, z_hi] = std::minmax_element(destinations.begin(), destinations.end(),
-                                                [](plume::Site p, plume::Site q) { return p.z < q.z; });
-  const int ey_first = std::max(tbox.lo.y, box.lo.y - y_hi->y);
-  const int ey_last = std::min(tbox.hi.y, box.hi.y - y_lo->y);
-  const int ez_first = std::max(tbox.lo.z, box.lo.z - z_hi->z);
-  const int ez_last = std::min(tbox.hi.z, box.hi.z - z_lo->z);
-
-  std::vector<const double*> like(summed.size());
-  std::array<const double*, kernels::kMostDestinations> w_of{};
-  std::array<std::ptrdiff_t, kernels::kMostDestinations> lo{};
-  std::array<std::ptrdiff_t, kernels::kMostDestinations> hi{};
-  for (int ez = ez_first; ez <= ez_last; ++ez) {
-    for (int ey = ey_first; ey <= ey_last; ++ey) {
-      const inference::Likelihood::TableRow table_row = lik.table_row(ey, ez);
-      bool any = false;
-      for (std::size_t j = 0; j < n_dest; ++j) {
-        lo[j] = 0;
-        hi[j] = -1;
-        const int y = ey + destinations[j].y;
-        const int z = ez + destinations[j].z;
-        if (y < box.lo.y || y > box.hi.y || z < box.lo.z || z > box.hi.z) continue;
-        const std::size_t r = static_cast<std::size_t>(z - box.lo.z) * rows + static_cast<std::size_t>(y - box.lo.y);
-        const auto seg = (*b.segments)[r];
-        if (seg.hi < seg.lo) continue;
-        const TableRun run = table_run(lik, seg, r, width, {y, z}, destinations[j], to_cell[j]);
-        if (run.n == 0) continue;
-        lo[j] = static_cast<std::ptrdiff_t>(run.entry - table_row.offset);
-        hi[j] = lo[j] + run.n - 1;
-        w_of[j] = b.weights + run.cell;
-        any = true;
+  void run() {
+    if (destinations_.empty()) return;
+    const auto& tbox = lik_.box();
+    // Only the table rows some destination sees from inside the box.
+    const auto [y_lo, y_hi] = std::minmax_element(destinations_.begin(), destinations_.end(),
+                                                  [](plume::Site p, plume::Site q) { return p.y < q.y; });
+    const auto [z_lo, z_hi] = std::minmax_element(destinations_.begin(), destinations_.end(),
+                                                  [](plume::Site p, plume::Site q) { return p.z < q.z; });
+    const int ey_first = std::max(tbox.lo.y, box_.lo.y - y_hi->y);
+    const int ey_last = std::min(tbox.hi.y, box_.hi.y - y_lo->y);
+    const int ez_first = std::max(tbox.lo.z, box_.lo.z - z_hi->z);
+    const int ez_last = std::min(tbox.hi.z, box_.hi.z - z_lo->z);
+    for (int ez = ez_first; ez <= ez_last; ++ez) {
+      if (!lik_.even_in_y()) {
+        for (int ey = ey_first; ey <= ey_last; ++ey) single_rows(ey, ez);
+        continue;
       }
-      if (!any) continue;
-      for (std::size_t k = 0; k < summed.size(); ++k) like[k] = tables_of[k] + table_row.offset;
-      const kernels::SharedRow row{like.data(), lik.outcome_entropy_table() + table_row.offset,
-                                   static_cast<int>(summed.size()), static_cast<int>(n_dest), w_of.data(), lo.data(),
-                                   hi.data()};
-      kernels::add_entropy_sums(row, sums.sums());
+      single_rows(0, ez);
+      for (int e = 1; e <= std::max(-ey_first, ey_last); ++e) mirrored_rows(e, ez);
     }
   }
+
+ private:
+  // Destination j's cells at table row (ey, ez): n cells from weight index `cell`, at
+  // table columns lo..lo + n - 1; n = 0 when it sees none. (Plain scalars: this runs for
+  // every destination and table row, and small structs copied through the stack stall.)
+  struct Seen {
+    std::size_t cell;
+    std::ptrdiff_t lo;
+    std::ptrdiff_t n;
+  };
+  [[gnu::always_inline]] Seen seen(std::size_t j, int ey, int ez, std::size_t table_offset) const {
+    const int y = ey + destinations_[j].y;
+    const int z = ez + destinations_[j].z;
+    if (y < box_.lo.y || y > box_.hi.y || z < box_.lo.z || z > box_.hi.z) return {0, 0, 0};
+    const std::size_t r = static_cast<std::size_t>(z - box_.lo.z) * rows_ + static_cast<std::size_t>(y - box_.lo.y);
+    const auto seg = (*b_.segments)[r];
+    if (seg.hi < seg.lo) return {0, 0, 0};
+    const TableRun run = table_run(lik_, seg, r, width_, {y, z}, destinations_[j], to_cell_[j]);
+    return {run.cell, static_cast<std::ptrdiff_t>(run.entry - table_offset), run.n};
+  }
+
+  void take(std::size_t j, Seen s, const double* mirror) {
+    lo_[j] = s.lo;
+    hi_[j] = s.lo + s.n - 1;
+    w_of_[j] = b_.weights + s.cell;
+    mirror_of_[j] = mirror;
+  }
+  void skip(std::size_t j) {
+    lo_[j] = 0;
+    hi_[j] = -1;
+    mirror_of_[j] = nullptr;  // a destination without cells is never read
+  }
+
+  // Table row (ey, ez), each destination seeing it from one posterior row.
+  void single_rows(int ey, int ez) {
+    const inference::Likelihood::TableRow table_row = lik_.table_row(ey, ez);
+    bool any = false;
+    for (std::size_t j = 0; j < destinations_.size(); ++j) {
+      const Seen s = seen(j, ey, ez, table_row.offset);
+      if (s.n == 0) {
+        skip(j);
+        continue;
+      }
+      take(j, s, nullptr);
+      any = true;
+    }
+    if (any) add(table_row, false);
+  }
+
+  // Table rows (e, ez) and (-e, ez), the same entries: a destination whose two rows cover
+  // the same columns gives them as a pair; one with a single row gives it with zeros; one
+  // whose rows cover different columns gives its row at -e in a second, unpaired pass.
+  void mirrored_rows(int e, int ez) {
+    const inference::Likelihood::TableRow up_row = lik_.table_row(e, ez);
+    const inference::Likelihood::TableRow down_row = lik_.table_row(-e, ez);
+    bool any = false;
+    unsigned deferred = 0;  // bit j: destination j's row at -e waits for the second pass
+    Seen below[kernels::kMostDestinations];
+    for (std::size_t j = 0; j < destinations_.size(); ++j) {
+      const Seen up = seen(j, e, ez, up_row.offset);
+      const Seen down = seen(j, -e, ez, down_row.offset);
+      if (up.n > 0 && down.n > 0 && up.lo == down.lo && up.n == down.n) {
+        take(j, up, b_.weights + down.cell);
+      } else if (up.n > 0) {
+        take(j, up, zeros());
+        if (down.n > 0) {
+          below[j] = down;
+          deferred |= 1U << j;
+        }
+      } else if (down.n > 0) {
+        take(j, down, zeros());
+      } else {
+        skip(j);
+        continue;
+      }
+      any = true;
+    }
+    if (any) add(up_row, true);
+    if (deferred == 0) return;
+    for (std::size_t j = 0; j < destinations_.size(); ++j) {
+      if ((deferred >> j) & 1U) {
+        take(j, below[j], nullptr);
+      } else {
+        skip(j);
+      }
+    }
+    add(down_row, false);
+  }
+
+  void add(const inference::Likelihood::TableRow& table_row, bool paired) {
+    for (std::size_t k = 0; k < like_.size(); ++k) like_[k] = tables_of_[k] + table_row.offset;
+    const kernels::SharedRow row{like_.data(),
+                                 lik_.outcome_entropy_table() + table_row.offset,
+                                 static_cast<int>(like_.size()),
+                                 static_cast<int>(destinations_.size()),
+                                 w_of_.data(),
+                                 lo_.data(),
+                                 hi_.data(),
+                                 paired ? mirror_of_.data() : nullptr};
+    kernels::add_entropy_sums(row, sums_.sums());
+  }
+
+  const double* zeros() {
+    if (zeros_.empty()) zeros_.assign(width_, 0.0);
+    return zeros_.data();
+  }
+
+  const BeliefView& b_;
+  const inference::Likelihood& lik_;
+  const inference::SiteBox& box_;
+  std::size_t width_;
+  std::size_t rows_;
+  std::span<const plume::Site> destinations_;
+  kernels::EntropySumsStore& sums_;
+  std::vector<const double*> tables_of_;
+  std::vector<const double*> like_;
+  std::vector<int> to_cell_;
+  std::vector<double> zeros_;
+  std::array<const double*, kernels::kMostDestinations> w_of_{};
+  std::array<const double*, kernels::kMostDestinations> mirror_of_{};
+  std::array<std::ptrdiff_t, kernels::kMostDestinations> lo_{};
+  std::array<std::ptrdiff_t, kernels::kMostDestinations> hi_{};
+};
+
+void add_table_rows(const BeliefView& b, std::span<const plume::Site> destinations, const std::vector<int>& summed,
+                    kernels::EntropySumsStore& sums) {
+  TableRowWalk(b, destinations, summed, sums).run();
 }
 
 // Destination j's look from its sums: the complement outcome, the cells outside the

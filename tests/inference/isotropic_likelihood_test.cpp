@@ -53,6 +53,9 @@ TEST_P(IsotropicLikelihoodIn, CoversEveryOffsetBetweenTwoCells) {
   for (int h = 1; h < p.hit_levels; ++h) EXPECT_EQ(likelihood->outside(h), 0.0);
 }
 
+// Its law depends on the distance alone, so planners may pair mirrored rows.
+TEST_P(IsotropicLikelihoodIn, IsEvenInY) { EXPECT_TRUE(make_isotropic_likelihood(GetParam())->even_in_y()); }
+
 TEST_P(IsotropicLikelihoodIn, TablesSumToOneAndHoldTheHitLawAtEveryOffset) {
   const plume::IsotropicParams p = GetParam().resolved();
   const auto likelihood = make_isotropic_likelihood(GetParam());

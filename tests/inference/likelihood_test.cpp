@@ -26,6 +26,17 @@ struct Toy {
   Likelihood make() const { return Likelihood("toy", outcomes, box, {1.0 - hit, hit}, {1.0, 0.0}); }
 };
 
+// Evenness in y asks for a box symmetric in y and mirrored rows equal entry by entry.
+TEST(Likelihood, IsEvenInYOnlyWhenMirroredRowsHoldTheSameEntries) {
+  EXPECT_FALSE(Toy{}.make().even_in_y()) << "the toy's box is not symmetric in y";
+  const OffsetBox box{{-1, -1, 0}, {1, 1, 0}};
+  const std::vector<Observation> outcomes{Observation::nothing(), Observation::lattice_hit(0)};
+  Eigen::ArrayXd hit = (Eigen::ArrayXd(9) << 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.1, 0.2, 0.3).finished();
+  EXPECT_TRUE(Likelihood("even", outcomes, box, {1.0 - hit, hit}, {1.0, 0.0}).even_in_y());
+  hit[8] = 0.30000000000000004;  // one entry off by one ulp
+  EXPECT_FALSE(Likelihood("odd", outcomes, box, {1.0 - hit, hit}, {1.0, 0.0}).even_in_y());
+}
+
 TEST(Likelihood, ReadsTheTableEntryOfAnOffsetInsideTheBox) {
   const Likelihood l = Toy{}.make();
   EXPECT_EQ(l.name(), "toy");

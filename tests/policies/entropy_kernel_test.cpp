@@ -27,10 +27,12 @@ struct Row {
   std::vector<const double*> w;
   std::vector<std::ptrdiff_t> lo;
   std::vector<std::ptrdiff_t> hi;
+  std::vector<const double*> mirror;  // empty: the row is not paired
   int tables = 0;
 
   SharedRow shared() const {
-    return {like.data(), h, tables, static_cast<int>(w.size()), w.data(), lo.data(), hi.data()};
+    return {like.data(), h,         tables,    static_cast<int>(w.size()),
+            w.data(),    lo.data(), hi.data(), mirror.empty() ? nullptr : mirror.data()};
   }
 };
 
@@ -150,6 +152,44 @@ TEST(EntropyKernel, SumsAreThoseOfAPlainLoop) {
           EXPECT_NEAR(got.w[d], w, 1e-13 * w);
           EXPECT_NEAR(got.wh[d], wh, 1e-13 * wh);
           for (int k = 0; k < tables; ++k) EXPECT_NEAR(got.a[d][k], a[k], 1e-13 * a[k]) << "table " << k;
+        }
+      }
+    }
+  }
+}
+
+// A paired row (two rows of cells seen through one table row) adds each pair's weights
+// first: it gives, bit for bit, what the unpaired row gives on the pairs' sums, in every
+// variant, including destinations whose second row is all zeros.
+TEST(EntropyKernel, APairedRowSumsThePairedWeightsFirst) {
+  for (const int tables : {1, 3, 7, 9}) {
+    for (int destinations = 1; destinations <= 6; ++destinations) {
+      for (std::uint64_t seed = 0; seed < 20; ++seed) {
+        Row paired = random_row(tables, destinations, 37, seed + 77);
+        Row summed = paired;
+        std::vector<std::vector<double>> second;
+        std::vector<std::vector<double>> sums;
+        std::mt19937_64 rng(seed);
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        for (int d = 0; d < destinations; ++d) {
+          const auto n = static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, paired.hi[d] - paired.lo[d] + 1));
+          std::vector<double> v(n + 1);
+          for (double& x : v) x = d % 3 == 2 ? 0.0 : u(rng);
+          std::vector<double> total(n + 1);
+          for (std::size_t i = 0; i < n; ++i) total[i + 1] = paired.w[d][i] + v[i + 1];
+          second.push_back(std::move(v));
+          sums.push_back(std::move(total));
+        }
+        for (int d = 0; d < destinations; ++d) {
+          paired.mirror.push_back(second[static_cast<std::size_t>(d)].data() + 1);
+          summed.w[static_cast<std::size_t>(d)] = sums[static_cast<std::size_t>(d)].data() + 1;
+        }
+        const Sums expected = run_with(Isa::baseline, summed);
+        for (const Isa isa : supported_isas()) {
+          const Sums got = run_with(isa, paired);
+          EXPECT_EQ(got.w, expected.w) << name(isa) << " tables " << tables << " seed " << seed;
+          EXPECT_EQ(got.wh, expected.wh) << name(isa) << " tables " << tables << " seed " << seed;
+          EXPECT_EQ(got.a, expected.a) << name(isa) << " tables " << tables << " seed " << seed;
         }
       }
     }
