@@ -16,9 +16,15 @@
 //   strand_budget    the posterior mass the episode's moves may strand, summed over its
 //                    moves (each counts what it newly strands, weighed by the posterior of
 //                    its own step); a move that would overspend is ruled out. The sum's
-//                    expectation is the probability of stranding the source, so the budget
-//                    bounds the miss rate wherever the search starts; 1 = no budget. Moves
-//                    that strand nothing new (crosswind, stay) are always within it.
+//                    expectation is the probability of stranding the source, so under the
+//                    model (a source drawn from the prior) the budget bounds the stranding
+//                    rate wherever the search starts; 1 = no budget. Moves that strand
+//                    nothing new (crosswind, stay) are always within it. Only the move made
+//                    spends it: a lookahead tree prices stranding, it does not budget it.
+//   stall_gain       the budget's stall guard: once every move out of the row would
+//                    overspend, a chosen move that teaches fewer nats than this gives way
+//                    to a step along the row toward its nearest live cell (only visits
+//                    resolve the row's own mass, which blocks the way upwind); 0 = no guard.
 //   distance_weight  nats added per expected step from the destination to a reachable
 //                    source; pulls the planner toward the mass (0 = pure infotaxis).
 //   horizon          moves looked ahead, with an exhaustive tree over moves and outcomes
