@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
@@ -83,6 +84,7 @@ constexpr int kWorkTag = 1;     // rank 0 -> rank: ranges [begin, end) of indice
 constexpr int kRecordsTag = 2;  // rank -> rank 0: the records of the last chunk (none at first)
 constexpr std::chrono::microseconds kPollInterval{200};
 constexpr std::chrono::microseconds kIdlePollInterval{2000};  // at the end, when latency is no matter
+constexpr std::chrono::milliseconds kAbortDrainTime{250};     // before MPI_Abort, for the error line
 constexpr std::chrono::milliseconds kProgressInterval{250};
 // Broadcast in pieces, since MPI counts are ints.
 constexpr std::size_t kBroadcastPiece = std::size_t{1} << 30;
@@ -380,7 +382,15 @@ int MpiSession::size() const { return process_count(); }
 
 void MpiSession::abort([[maybe_unused]] int status) const {
 #ifdef OLFSEARCH_WITH_MPI
-  if (joined_ && size() > 1) MPI_Abort(MPI_COMM_WORLD, status);
+  if (joined_ && size() > 1) {
+    // MPI_Abort may kill the job before the launcher has forwarded what this process
+    // wrote last (Open MPI says as much), and that is the error line: give it the time.
+    // Exiting instead would forward it for sure, but leave the other ranks waiting for
+    // ever under a launcher that does not end the job when one process fails.
+    std::fflush(nullptr);
+    std::this_thread::sleep_for(kAbortDrainTime);
+    MPI_Abort(MPI_COMM_WORLD, status);
+  }
 #endif
 }
 

@@ -52,9 +52,10 @@ class MpiSession {
   int rank() const;
   int size() const;
 
-  // Ends every process of the job with `status` (MPI_Abort), for an error seen by one
-  // rank while the others may wait for it; does nothing in a job of one, whose caller
-  // then returns `status` as usual.
+  // Ends every process of the job with `status` (MPI_Abort, after a pause that lets the
+  // launcher forward this process's last output), for an error seen by one rank while the
+  // others may wait for it; does nothing in a job of one, whose caller then returns
+  // `status` as usual.
   void abort(int status) const;
 
  private:
