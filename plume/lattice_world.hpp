@@ -26,6 +26,7 @@ class LatticeWorld : public World {
 
   std::string name() const override { return "lattice"; }
   int dimensions() const override { return 2; }
+  std::optional<Offset> wind() const override { return Offset{0, 1, 0}; }
 
   std::span<const Move> moves() const override;
   // from + m. Throws std::invalid_argument for a move the lattice forbids (downwind, or

@@ -8,6 +8,7 @@
 // random draw comes from the Rng handed in, so a world is deterministic given its stream.
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -32,6 +33,12 @@ class World {
 
   virtual std::string name() const = 0;
   virtual int dimensions() const = 0;
+
+  // The mean wind: the unit offset along which odor is carried (downwind), or none for a
+  // world without a mean flow (the isotropic benchmark). Policies that steer by the wind
+  // (cone, pruned, counterturning, cast-and-surge) read it here and refuse a world
+  // without one. The lattice's wind blows toward +y.
+  virtual std::optional<Offset> wind() const { return std::nullopt; }
 
   // The moves the searcher may choose from, in the world's fixed tie-break order.
   virtual std::span<const Move> moves() const = 0;
