@@ -27,11 +27,16 @@ if(OLFSEARCH_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Modules, in the one direction their dependencies flow: plume <- inference <- policies <- eval <- cli.
+# Modules, in the one direction their dependencies flow:
+# plume <- inference <- policies <- eval <- stats <- run <- {tune, reproduce} <- cli.
 add_subdirectory(plume)
 add_subdirectory(inference)
 add_subdirectory(policies)
 add_subdirectory(eval)
+add_subdirectory(stats)
+add_subdirectory(run)
+add_subdirectory(tune)
+add_subdirectory(reproduce)
 add_subdirectory(cli)
 
 if(OLFSEARCH_BUILD_TESTS)

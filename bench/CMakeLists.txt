@@ -8,4 +8,4 @@ add_executable(olfsearch_bench
   infotaxis_bench.cpp
   isotropic_bench.cpp
   eval_bench.cpp)
-target_link_libraries(olfsearch_bench PRIVATE olfsearch::eval benchmark::benchmark benchmark::benchmark_main)
+target_link_libraries(olfsearch_bench PRIVATE olfsearch::reproduce benchmark::benchmark benchmark::benchmark_main)

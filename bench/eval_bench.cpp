@@ -7,7 +7,7 @@
 
 #include "eval/evaluator.hpp"
 #include "eval/scenario.hpp"
-#include "eval/statistics.hpp"
+#include "stats/statistics.hpp"
 #include "plume/random.hpp"
 #include "policies/registry.hpp"
 
@@ -43,7 +43,7 @@ void summarise_records(benchmark::State& state) {
     records[i].status = rng.uniform() < 0.02 ? eval::EpisodeStatus::gave_up : eval::EpisodeStatus::found;
     records[i].steps = 100 + static_cast<long>(rng.below(100)) * static_cast<long>(rng.below(100));
   }
-  for (auto _ : state) benchmark::DoNotOptimize(eval::summarise(records));
+  for (auto _ : state) benchmark::DoNotOptimize(stats::summarise(records));
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 

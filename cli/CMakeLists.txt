@@ -7,10 +7,10 @@ add_executable(olfsearch
   trajectory_command.cpp
   tune_command.cpp
   plume_command.cpp
-  batch_recorder.cpp
+  recording.cpp
   report_command.cpp
   scaling_command.cpp
   reproduce_command.cpp)
-target_link_libraries(olfsearch PRIVATE olfsearch::eval CLI11::CLI11)
+target_link_libraries(olfsearch PRIVATE olfsearch::tune olfsearch::reproduce CLI11::CLI11)
 # reproduce finds the plotting script in this source tree when it is not installed beside it.
 target_compile_definitions(olfsearch PRIVATE OLFSEARCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "cli/batch_recorder.hpp"
+#include "cli/recording.hpp"
 #include "cli/command.hpp"
 #include "cli/options.hpp"
-#include "eval/records_csv.hpp"
-#include "eval/report.hpp"
+#include "stats/records_csv.hpp"
+#include "stats/report.hpp"
 #include "policies/registry.hpp"
 
 namespace olfsearch::cli {
@@ -34,30 +34,30 @@ void run_compare(const CompareOptions& o) {
   const auto csv = open_output(o.batch.csv, "--csv");
   std::vector<eval::RunConfig> runs;
   for (const auto& policy : contenders) {
-    runs.push_back(planned_run(scenario, *policy, episodes, o.batch.evaluator_options("").seed));
+    runs.push_back(run::planned_run(scenario, *policy, episodes, o.batch.evaluator_options("").seed));
   }
-  BatchRecorder recorder(o.batch, "compare", std::move(runs));
+  const auto runner = open_runner("compare", {{"runs", runs}}, o.batch.checkpoint, o.batch.db);
 
   std::cout << "comparing on " << scenario.describe() << "\n";
-  std::vector<eval::Report> reports;
+  std::vector<stats::Report> reports;
   for (std::size_t k = 0; k < contenders.size(); ++k) {
     const eval::EvaluatorOptions options = o.batch.evaluator_options(contenders[k]->name());
-    reports.push_back(eval::make_report(recorder.evaluate(k, scenario, *contenders[k], options)));
+    reports.push_back(stats::make_report(runner->evaluate(scenario, *contenders[k], episodes, options)));
     add_rollouts(reports.back(), scenario, *contenders[k], o.batch);
   }
-  eval::print_table(std::cout, reports);
+  stats::print_table(std::cout, reports);
   if (json) {
-    *json << eval::to_json(std::span<const eval::Report>(reports)).dump(2) << "\n";
+    *json << stats::to_json(std::span<const stats::Report>(reports)).dump(2) << "\n";
     close_output(*json, o.batch.json);
   }
   if (csv) {
-    eval::write_records_csv_header(*csv);
-    for (const eval::Report& r : reports) {
-      eval::write_records_csv(*csv, r.evaluation.config.policy, r.evaluation.records);
+    stats::write_records_csv_header(*csv);
+    for (const stats::Report& r : reports) {
+      stats::write_records_csv(*csv, r.evaluation.config.policy, r.evaluation.records);
     }
     close_output(*csv, o.batch.csv);
   }
-  recorder.record(reports);
+  record_runs(*runner);
 }
 
 }  // namespace

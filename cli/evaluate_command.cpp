@@ -3,11 +3,11 @@
 #include <memory>
 #include <string>
 
-#include "cli/batch_recorder.hpp"
+#include "cli/recording.hpp"
 #include "cli/command.hpp"
 #include "cli/options.hpp"
-#include "eval/records_csv.hpp"
-#include "eval/report.hpp"
+#include "stats/records_csv.hpp"
+#include "stats/report.hpp"
 #include "policies/registry.hpp"
 
 namespace olfsearch::cli {
@@ -27,22 +27,23 @@ void run_evaluate(const EvaluateOptions& o) {
   const eval::EvaluatorOptions options = o.batch.evaluator_options(policy->name());
   const auto json = open_output(o.batch.json, "--json");
   const auto csv = open_output(o.batch.csv, "--csv");
-  BatchRecorder recorder(o.batch, "evaluate", {planned_run(scenario, *policy, episodes, options.seed)});
+  const auto runner = open_runner("evaluate", {{"runs", {run::planned_run(scenario, *policy, episodes, options.seed)}}},
+                                  o.batch.checkpoint, o.batch.db);
 
   std::cout << policies::to_spec(*policy) << " on " << scenario.describe() << "\n";
-  eval::Report report = eval::make_report(recorder.evaluate(0, scenario, *policy, options));
+  stats::Report report = stats::make_report(runner->evaluate(scenario, *policy, episodes, options));
   add_rollouts(report, scenario, *policy, o.batch);
-  eval::print_table(std::cout, std::span(&report, 1));
+  stats::print_table(std::cout, std::span(&report, 1));
   if (json) {
-    *json << eval::to_json(report).dump(2) << "\n";
+    *json << stats::to_json(report).dump(2) << "\n";
     close_output(*json, o.batch.json);
   }
   if (csv) {
-    eval::write_records_csv_header(*csv);
-    eval::write_records_csv(*csv, report.evaluation.config.policy, report.evaluation.records);
+    stats::write_records_csv_header(*csv);
+    stats::write_records_csv(*csv, report.evaluation.config.policy, report.evaluation.records);
     close_output(*csv, o.batch.csv);
   }
-  recorder.record(std::span(&report, 1));
+  record_runs(*runner);
 }
 
 }  // namespace

@@ -5,7 +5,8 @@
 #include <string>
 
 #include "cli/command.hpp"
-#include "eval/distributed.hpp"
+#include "run/batch_runner.hpp"
+#include "run/distributed.hpp"
 
 namespace {
 
@@ -22,7 +23,7 @@ void write_error_line(const std::string& text) {
 int main(int argc, char** argv) {
   // Joins the MPI job only when launched by mpirun. Its other ranks compute the same
   // results as rank 0 and keep quiet: only rank 0 prints and writes files.
-  const olfsearch::eval::MpiSession mpi(argc, argv);
+  const olfsearch::run::MpiSession mpi(argc, argv);
   if (mpi.rank() != 0) std::cout.setstate(std::ios::badbit);
   CLI::App app{"olfsearch: Bayesian olfactory search at high Reynolds number"};
   app.require_subcommand(1);
@@ -49,6 +50,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // Every rank parses the same arguments and fails alike: one of them says so.
     if (mpi.rank() == 0) write_error_line(std::string("olfsearch: ") + e.what() + " (see olfsearch --help)");
+    return 2;
+  } catch (const olfsearch::run::BatchError& e) {
+    // Every rank opens the same files, but only rank 0 reports them.
+    const char* option = e.source == olfsearch::run::BatchError::Source::checkpoint ? "--checkpoint" : "--db";
+    write_error_line(std::string("olfsearch: error: ") + option + ": " + e.what());
+    mpi.abort(2);
     return 2;
   } catch (const std::exception& e) {
     const std::string who = mpi.size() > 1 ? "olfsearch (rank " + std::to_string(mpi.rank()) + ")" : "olfsearch";

@@ -9,8 +9,8 @@
 #include <unistd.h>
 
 #include "cli/command.hpp"
-#include "eval/distributed.hpp"
-#include "eval/survival_estimator.hpp"
+#include "run/distributed.hpp"
+#include "stats/survival_estimator.hpp"
 
 namespace olfsearch::cli {
 
@@ -123,7 +123,7 @@ std::uint64_t BatchOptions::episode_count() const { return parse_unsigned(episod
 std::uint64_t BatchOptions::rollout_count(const eval::Scenario& scenario) const {
   if (rollouts == "auto") {
     const bool exact = scenario.belief && scenario.belief->exact();
-    return exact && eval::process_count() == 1 ? episode_count() : 0;
+    return exact && run::process_count() == 1 ? episode_count() : 0;
   }
   const std::uint64_t n = parse_unsigned(rollouts, "--rollouts", 0);
   if (n > 0 && !scenario.belief) throw UsageError("--rollouts needs a world that offers a posterior");
@@ -183,15 +183,15 @@ void add_batch_options(CLI::App& command, BatchOptions& options) {
   command.add_option("--csv", options.csv, "Write one CSV row per episode to FILE");
 }
 
-void add_rollouts(eval::Report& report, const eval::Scenario& scenario, const policies::Policy& policy,
+void add_rollouts(stats::Report& report, const eval::Scenario& scenario, const policies::Policy& policy,
                   const BatchOptions& options) {
   const std::uint64_t count = options.rollout_count(scenario);
   if (count == 0) return;
   const eval::EvaluatorOptions batch = options.evaluator_options("");
-  eval::RolloutOptions o;
+  stats::RolloutOptions o;
   o.seed = batch.seed;
   o.threads = batch.threads;
-  report.rollouts = eval::summarise_rollouts(eval::run_rollouts(scenario, policy, count, o), o.tolerance);
+  report.rollouts = stats::summarise_rollouts(stats::run_rollouts(scenario, policy, count, o), o.tolerance);
 }
 
 void add_rollout_options(CLI::App& command, BatchOptions& options) {
@@ -209,7 +209,7 @@ void add_recording_options(CLI::App& command, BatchOptions& options) {
 }
 
 std::unique_ptr<std::ofstream> open_output(const std::string& path, const std::string& option) {
-  if (path.empty() || !eval::is_output_process()) return nullptr;
+  if (path.empty() || !run::is_output_process()) return nullptr;
   errno = 0;
   auto out = std::make_unique<std::ofstream>(path);
   if (!*out) {

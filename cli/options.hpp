@@ -14,7 +14,7 @@
 
 #include "eval/evaluator.hpp"
 #include "eval/isotropic_scenario.hpp"
-#include "eval/report.hpp"
+#include "stats/report.hpp"
 #include "eval/scenario.hpp"
 #include "plume/site.hpp"
 
@@ -98,7 +98,7 @@ void add_recording_options(CLI::App& command, BatchOptions& options);
 // Runs options.rollout_count(scenario) rollouts of `policy` with the batch's seed and
 // threads and attaches their summary to `report` (the variance-reduced mean); nothing for
 // a count of 0.
-void add_rollouts(eval::Report& report, const eval::Scenario& scenario, const policies::Policy& policy,
+void add_rollouts(stats::Report& report, const eval::Scenario& scenario, const policies::Policy& policy,
                   const BatchOptions& options);
 
 // An output file, opened before any work so that an unwritable path fails at once.

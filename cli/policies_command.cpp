@@ -21,7 +21,7 @@ void list_policies(std::ostream& out) {
     const std::unique_ptr<policies::Policy> policy = entry.factory();
     out << entry.name << "\n  " << entry.summary << "\n  belief: "
         << (policy->needs() == policies::BeliefNeed::posterior ? "the Bayesian posterior" : "the last contact only")
-        << "\n";
+        << "\n  needs: " << policies::describe(policy->world_needs()) << "\n";
     const auto& specs = policy->parameters().specs();
     if (specs.empty()) out << "  parameters: none\n";
     for (const policies::ParameterSpec& s : specs) {

@@ -10,9 +10,9 @@
 
 #include "cli/command.hpp"
 #include "cli/options.hpp"
-#include "eval/records_csv.hpp"
-#include "eval/report.hpp"
-#include "eval/results_store.hpp"
+#include "stats/records_csv.hpp"
+#include "stats/report.hpp"
+#include "run/results_store.hpp"
 
 namespace olfsearch::cli {
 
@@ -38,8 +38,8 @@ std::vector<std::int64_t> parse_ids(const std::string& text) {
   return ids;
 }
 
-void list_experiments(const eval::ResultsStore& store, std::ostream& out) {
-  const std::vector<eval::ExperimentSummary> all = store.experiments();
+void list_experiments(const run::ResultsStore& store, std::ostream& out) {
+  const std::vector<run::ExperimentSummary> all = store.experiments();
   if (all.empty()) {
     out << "the results store " << store.path().string() << " holds no experiment yet\n";
     return;
@@ -48,7 +48,7 @@ void list_experiments(const eval::ResultsStore& store, std::ostream& out) {
   std::snprintf(line, sizeof line, "%5s  %-20s  %-9s %12s %5s %10s  %-8s %-14s %s\n", "id", "date (UTC)", "command",
                 "episodes", "ranks", "wall s", "version", "host", "policies");
   out << line;
-  for (const eval::ExperimentSummary& e : all) {
+  for (const run::ExperimentSummary& e : all) {
     std::string policies;
     for (const std::string& p : e.policies) policies += (policies.empty() ? "" : " ") + p;
     std::snprintf(line, sizeof line, "%5lld  %-20s  %-9s %12llu %5u %10.2f  %-8s %-14s ",
@@ -59,27 +59,27 @@ void list_experiments(const eval::ResultsStore& store, std::ostream& out) {
   }
 }
 
-void compare_experiments(const eval::ResultsStore& store, const std::vector<std::int64_t>& ids,
+void compare_experiments(const run::ResultsStore& store, const std::vector<std::int64_t>& ids,
                          const ReportOptions& o, std::ostream& out) {
   const auto json = open_output(o.json, "--json");
   const auto csv = open_output(o.csv, "--csv");
-  std::vector<eval::Report> reports;
+  std::vector<stats::Report> reports;
   std::vector<std::int64_t> experiment_of;
-  std::map<std::int64_t, eval::ExperimentSummary> summaries;
-  for (const eval::ExperimentSummary& e : store.experiments()) summaries[e.id] = e;
+  std::map<std::int64_t, run::ExperimentSummary> summaries;
+  for (const run::ExperimentSummary& e : store.experiments()) summaries[e.id] = e;
   for (const std::int64_t id : ids) {
     for (eval::Evaluation& e : store.load(id)) {
-      reports.push_back(eval::make_report(std::move(e)));
+      reports.push_back(stats::make_report(std::move(e)));
       experiment_of.push_back(id);
     }
-    const eval::ExperimentSummary& s = summaries.at(id);
+    const run::ExperimentSummary& s = summaries.at(id);
     out << "experiment " << id << ": " << s.info.command << " on " << s.info.date << " at " << s.info.host
         << " (olfsearch " << s.info.version << "): " << s.info.command_line << "\n";
   }
-  eval::print_table(out, reports);
+  stats::print_table(out, reports);
 
   if (json) {
-    nlohmann::json list = eval::to_json(std::span<const eval::Report>(reports));
+    nlohmann::json list = stats::to_json(std::span<const stats::Report>(reports));
     for (std::size_t k = 0; k < reports.size(); ++k) list[k]["experiment"] = experiment_of[k];
     *json << list.dump(2) << "\n";
     close_output(*json, o.json);
@@ -87,12 +87,12 @@ void compare_experiments(const eval::ResultsStore& store, const std::vector<std:
   if (csv) {
     // The policy column names the experiment too when one spec occurs in several.
     std::map<std::string, int> uses;
-    for (const eval::Report& r : reports) ++uses[r.evaluation.config.policy];
-    eval::write_records_csv_header(*csv);
+    for (const stats::Report& r : reports) ++uses[r.evaluation.config.policy];
+    stats::write_records_csv_header(*csv);
     for (std::size_t k = 0; k < reports.size(); ++k) {
       const std::string& spec = reports[k].evaluation.config.policy;
       const std::string label = uses[spec] > 1 ? spec + "@" + std::to_string(experiment_of[k]) : spec;
-      eval::write_records_csv(*csv, label, reports[k].evaluation.records);
+      stats::write_records_csv(*csv, label, reports[k].evaluation.records);
     }
     close_output(*csv, o.csv);
   }
@@ -103,15 +103,15 @@ void run_report(const ReportOptions& o) {
     throw UsageError("--json and --csv export chosen experiments: add --experiments ID,ID,...");
   }
   const std::vector<std::int64_t> ids = o.experiments.empty() ? std::vector<std::int64_t>{} : parse_ids(o.experiments);
-  std::unique_ptr<eval::ResultsStore> store;
+  std::unique_ptr<run::ResultsStore> store;
   try {
-    store = std::make_unique<eval::ResultsStore>(o.db, eval::ResultsStore::Access::read_only);
+    store = std::make_unique<run::ResultsStore>(o.db, run::ResultsStore::Access::read_only);
     if (ids.empty()) {
       list_experiments(*store, std::cout);
     } else {
       compare_experiments(*store, ids, o, std::cout);
     }
-  } catch (const eval::ResultsStoreError& e) {
+  } catch (const run::ResultsStoreError& e) {
     throw UsageError(std::string("--db: ") + e.what());
   }
 }

@@ -19,9 +19,10 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/recording.hpp"
 #include "cli/options.hpp"
-#include "eval/distributed.hpp"
-#include "eval/reproduction.hpp"
+#include "run/distributed.hpp"
+#include "reproduce/reproduction.hpp"
 
 extern char** environ;
 
@@ -34,6 +35,8 @@ struct ReproduceOptions {
   bool quick = false;
   std::string threads = "0";
   std::string seed = std::to_string(kDefaultSeed);
+  std::string checkpoint;  // empty: none
+  std::string db;          // empty: none
 };
 
 // Runs `argv` (searched on PATH), its output shown or dropped; returns its exit status, or
@@ -105,7 +108,7 @@ std::string draw_figures(const std::filesystem::path& out) {
 }
 
 void prepare_output(const std::filesystem::path& out) {
-  if (!eval::is_output_process()) return;
+  if (!run::is_output_process()) return;
   std::error_code error;
   std::filesystem::create_directories(out, error);
   if (error || !std::filesystem::is_directory(out)) {
@@ -121,33 +124,38 @@ void prepare_output(const std::filesystem::path& out) {
 }
 
 void run_reproduce(const ReproduceOptions& o) {
-  eval::ExperimentContext context;
+  const reproduce::ReproductionPlan plan = o.quick ? reproduce::ReproductionPlan::quick() : reproduce::ReproductionPlan::full();
+  reproduce::ExperimentContext context;
   context.out = o.out;
   context.seed = parse_unsigned(o.seed, "--seed", 0);
   context.threads = static_cast<unsigned>(parse_integer(o.threads, "--threads", 0, 1024));
   if (isatty(STDERR_FILENO) != 0) context.progress = &std::cerr;
   context.log = &std::cout;
   prepare_output(context.out);
-  const eval::ReproductionPlan plan = o.quick ? eval::ReproductionPlan::quick() : eval::ReproductionPlan::full();
+  // The plan and the seed fix every run of the reproduction, in order.
+  const auto runner =
+      open_runner("reproduce", {{"plan", plan.name}, {"seed", context.seed}}, o.checkpoint, o.db);
+  context.runner = runner.get();
 
   std::cout << "olfsearch reproduce (" << plan.name << " plan): expected about "
-            << eval::format_number(plan.expected_minutes, 2) << " minutes on 2 cores"
+            << reproduce::format_number(plan.expected_minutes, 2) << " minutes on 2 cores"
             << (o.quick ? "" : " (use --quick for a small run)") << "; data goes to " << context.out.string()
             << " as each experiment finishes" << std::endl;
   const auto started = std::chrono::steady_clock::now();
-  const std::vector<eval::ExperimentResult> results = eval::reproduce(plan, context);
+  const std::vector<reproduce::ExperimentResult> results = reproduce::reproduce(plan, context);
   const double minutes = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() / 60.0;
 
-  if (!eval::is_output_process()) return;
+  if (!run::is_output_process()) return;
+  record_runs(*runner);
   const std::string figures = draw_figures(context.out);
   std::cout << figures << std::endl;
   int failed = 0;
-  for (const eval::ExperimentResult& r : results) failed += r.files.empty() ? 1 : 0;
-  eval::write_reproduction_report(
+  for (const reproduce::ExperimentResult& r : results) failed += r.files.empty() ? 1 : 0;
+  reproduce::write_reproduction_report(
       results, context,
       {"Plan: " + plan.name + ", run seed " + std::to_string(context.seed) + ", " +
-           std::to_string(eval::process_count()) + " process(es); experiments took " +
-           eval::format_number(minutes, 3) + " minutes.",
+           std::to_string(run::process_count()) + " process(es); experiments took " +
+           reproduce::format_number(minutes, 3) + " minutes.",
        figures + "."});
   std::cout << "report: " << (context.out / "report.md").string() << " (" << results.size() << " experiments"
             << (failed > 0 ? ", " + std::to_string(failed) + " failed: see the report" : std::string()) << ")\n";
@@ -164,6 +172,9 @@ void add_reproduce_command(CLI::App& app) {
   command->add_option("--threads", options->threads, "Worker threads (0: one per hardware thread)")
       ->capture_default_str();
   command->add_option("--seed", options->seed, "Run seed of every experiment")->capture_default_str();
+  command->add_option("--checkpoint", options->checkpoint,
+                      "Append finished episodes to FILE and, when it exists, resume the reproduction it holds");
+  command->add_option("--db", options->db, "Record every evaluation of the reproduction in the SQLite results store FILE");
   command->callback([options] { run_reproduce(*options); });
 }
 

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "cli/batch_recorder.hpp"
+#include "cli/recording.hpp"
 #include "cli/command.hpp"
 #include "cli/options.hpp"
-#include "eval/reproduction_scaling.hpp"
+#include "reproduce/reproduction_scaling.hpp"
 #include "policies/registry.hpp"
 
 namespace olfsearch::cli {
@@ -41,8 +41,8 @@ std::vector<int> parse_y0_list(const std::string& text) {
   return values;
 }
 
-eval::ScalingOptions scaling_options(const ScalingCommandOptions& o) {
-  eval::ScalingOptions s;
+reproduce::ScalingOptions scaling_options(const ScalingCommandOptions& o) {
+  reproduce::ScalingOptions s;
   s.y0 = parse_y0_list(o.y0);
   s.x0 = static_cast<int>(parse_integer(o.x0, "--x0", -10'000'000, 10'000'000));
   s.episodes = o.batch.episode_count();
@@ -59,39 +59,35 @@ eval::ScalingOptions scaling_options(const ScalingCommandOptions& o) {
 
 void run_scaling(const ScalingCommandOptions& o) {
   const auto policy = policies::builtin_registry().create(o.policy);
-  const eval::ScalingOptions options = scaling_options(o);
+  const reproduce::ScalingOptions options = scaling_options(o);
   const eval::EvaluatorOptions evaluator = o.batch.evaluator_options(policy->name());
   // Every scenario is built (and so checked) before any file is opened or episode run.
   std::vector<eval::RunConfig> runs;
   for (std::size_t i = 0; i < options.y0.size(); ++i) {
-    runs.push_back(planned_run(eval::scaling_scenario(options, options.y0[i]), *policy, options.episodes_at(i),
+    runs.push_back(run::planned_run(reproduce::scaling_scenario(options, options.y0[i]), *policy, options.episodes_at(i),
                                evaluator.seed));
   }
   const auto json = open_output(o.batch.json, "--json");
   const auto csv = open_output(o.batch.csv, "--csv");
-  BatchRecorder recorder(o.batch, "scaling", std::move(runs));
+  const auto runner = open_runner("scaling", {{"runs", runs}}, o.batch.checkpoint, o.batch.db);
 
   std::cout << policies::to_spec(*policy) << " at y0 = " << o.y0 << " (x0 = " << options.x0 << "), "
             << options.episodes << " episodes each\n";
-  std::size_t run = 0;
-  const eval::ScalingResult result = eval::scaling_study(
+  const reproduce::ScalingResult result = reproduce::scaling_study(
       options, *policy, evaluator, {},
-      [&](const eval::Scenario& scenario, const policies::Policy& p, std::uint64_t, const eval::EvaluatorOptions& e) {
-        return recorder.evaluate(run++, scenario, p, e);
-      });
-  eval::print_scaling_table(std::cout, result);
+      [&](const eval::Scenario& scenario, const policies::Policy& p, std::uint64_t episodes,
+          const eval::EvaluatorOptions& e) { return runner->evaluate(scenario, p, episodes, e); });
+  reproduce::print_scaling_table(std::cout, result);
   if (json) {
-    *json << eval::to_json(result).dump(2) << "\n";
+    *json << reproduce::to_json(result).dump(2) << "\n";
     close_output(*json, o.batch.json);
   }
   if (csv) {
-    eval::write_scaling_csv_header(*csv);
-    eval::write_scaling_csv_rows(*csv, result);
+    reproduce::write_scaling_csv_header(*csv);
+    reproduce::write_scaling_csv_rows(*csv, result);
     close_output(*csv, o.batch.csv);
   }
-  std::vector<eval::Report> reports;
-  for (const eval::ScalingPoint& p : result.points) reports.push_back(p.report);
-  recorder.record(reports);
+  record_runs(*runner);
 }
 
 }  // namespace

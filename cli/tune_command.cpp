@@ -10,9 +10,10 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/recording.hpp"
 #include "cli/options.hpp"
-#include "eval/tune_report.hpp"
-#include "eval/tuner.hpp"
+#include "tune/tune_report.hpp"
+#include "tune/tuner.hpp"
 #include "policies/registry.hpp"
 
 namespace olfsearch::cli {
@@ -39,14 +40,14 @@ double parse_probability(const std::string& text, const std::string& option) {
   return value;
 }
 
-eval::TunerOptions tuner_options(const TuneOptions& o) {
-  eval::TunerOptions t;
-  for (const std::string& p : o.params) t.ranges.push_back(eval::parse_parameter_range(p));
-  t.algorithm = eval::parse_tune_algorithm(o.algorithm);
-  t.statistic = eval::parse_tune_statistic(o.objective);
+tune::TunerOptions tuner_options(const TuneOptions& o) {
+  tune::TunerOptions t;
+  for (const std::string& p : o.params) t.ranges.push_back(tune::parse_parameter_range(p));
+  t.algorithm = tune::parse_tune_algorithm(o.algorithm);
+  t.statistic = tune::parse_tune_statistic(o.objective);
   t.max_evaluations = static_cast<int>(parse_integer(o.max_evals, "--max-evals", 1, 1'000'000));
   t.max_miss = o.max_miss.empty() ? 1.0 : parse_probability(o.max_miss, "--max-miss");
-  t.cap_on = eval::parse_cap_on(o.cap_on);
+  t.cap_on = tune::parse_cap_on(o.cap_on);
   t.episodes = o.batch.episode_count();
   t.fresh_episodes = parse_unsigned(o.fresh_episodes, "--fresh-episodes", 0);
   t.restarts = !o.no_restarts;
@@ -60,30 +61,46 @@ eval::TunerOptions tuner_options(const TuneOptions& o) {
 void run_tune(const TuneOptions& o) {
   const auto policy = policies::builtin_registry().create(o.policy);
   const eval::Scenario scenario = o.scenario.scenario();
-  eval::TunerOptions options = tuner_options(o);
+  tune::TunerOptions options = tuner_options(o);
   options.validate(*policy);
   const auto json = open_output(o.batch.json, "--json");
   const auto csv = open_output(o.batch.csv, "--csv");
+  // The tuner's next point depends only on the episodes of the last: the same request makes
+  // the same runs, so its checkpoint resumes it.
+  const nlohmann::json job = {{"policy", policies::to_spec(*policy)},
+                              {"params", o.params},
+                              {"algorithm", o.algorithm},
+                              {"max_evaluations", options.max_evaluations},
+                              {"objective", o.objective},
+                              {"max_miss", options.max_miss},
+                              {"cap_on", o.cap_on},
+                              {"episodes", options.episodes},
+                              {"fresh_episodes", options.resolved_fresh_episodes()},
+                              {"restarts", options.restarts},
+                              {"seed", options.seed},
+                              {"scenario", scenario.to_json()}};
+  const auto runner = open_runner("tune", job, o.batch.checkpoint, o.batch.db);
 
   std::cout << "tuning " << policies::to_spec(*policy) << " over";
-  for (const eval::ParameterRange& r : options.ranges) std::cout << ' ' << eval::to_string(r);
+  for (const tune::ParameterRange& r : options.ranges) std::cout << ' ' << tune::to_string(r);
   std::cout << " on " << scenario.describe() << "\n"
             << "each evaluation: episodes 0.." << options.episodes - 1 << " of seed " << options.seed
             << "; fresh re-evaluation: " << options.resolved_fresh_episodes() << " episodes of seed "
-            << eval::fresh_seed(options.seed) << "\n";
-  eval::print_trace_header(std::cout, options);
-  options.on_evaluation = [&options](const eval::TunePoint& p) { eval::print_trace_row(std::cout, options, p); };
+            << tune::fresh_seed(options.seed) << "\n";
+  tune::print_trace_header(std::cout, options);
+  options.on_evaluation = [&options](const tune::TunePoint& p) { tune::print_trace_row(std::cout, options, p); };
 
-  const eval::TuneResult result = eval::tune(scenario, *policy, options);
-  eval::print_tune_summary(std::cout, result);
+  const tune::TuneResult result = tune::tune(scenario, *policy, options, *runner);
+  tune::print_tune_summary(std::cout, result);
   if (json) {
-    *json << eval::to_json(result).dump(2) << "\n";
+    *json << tune::to_json(result).dump(2) << "\n";
     close_output(*json, o.batch.json);
   }
   if (csv) {
-    eval::write_trace_csv(*csv, result);
+    tune::write_trace_csv(*csv, result);
     close_output(*csv, o.batch.csv);
   }
+  record_runs(*runner);
   if (result.failed()) throw std::runtime_error("the search stopped: " + result.error);
 }
 
@@ -116,6 +133,7 @@ void add_tune_command(CLI::App& app) {
                     "Stop when the algorithm first converges, instead of restarting it from the best point");
   add_scenario_options(*command, options->scenario);
   add_batch_options(*command, options->batch);
+  add_recording_options(*command, options->batch);
   command->get_option("--json")->description("Write the tuning report (best point, fresh re-evaluation, trace) to FILE");
   command->get_option("--csv")->description("Write one CSV row per evaluation of the search (the trace) to FILE");
   command->callback([options] { run_tune(*options); });

@@ -9,7 +9,7 @@
 #include "casting_policy.hpp"
 #include "eval/episode.hpp"
 #include "eval/evaluator.hpp"
-#include "eval/report.hpp"
+#include "stats/report.hpp"
 #include "eval/scenario.hpp"
 #include "policies/registry.hpp"
 
@@ -96,14 +96,14 @@ int main(int argc, char** argv) {
 
     // Casting against the paper's cone search, on the same first contacts (one seed).
     const eval::Scenario scenario = lattice({0, 50}, eval::kDefaultMaxSteps);
-    std::vector<eval::Report> reports;
+    std::vector<stats::Report> reports;
     for (const char* spec : {"cone", "casting", "casting:gain=3"}) {
       const auto policy = registry.create(spec);
-      reports.push_back(eval::make_report(eval::evaluate(scenario, *policy, static_cast<std::uint64_t>(episodes),
+      reports.push_back(stats::make_report(eval::evaluate(scenario, *policy, static_cast<std::uint64_t>(episodes),
                                                          {.seed = 1, .threads = 0})));
     }
     std::cout << "\n" << scenario.describe() << "\n";
-    eval::print_table(std::cout, reports);
+    stats::print_table(std::cout, reports);
   } catch (const std::exception& e) {
     std::cerr << "casting_example: " << e.what() << "\n";
     return 1;

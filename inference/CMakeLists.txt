@@ -4,5 +4,11 @@ olfsearch_module(inference
     lattice_likelihood.cpp
     posterior.cpp
     isotropic_likelihood.cpp
+    move_evaluation.cpp
+    entropy_kernel.cpp
+    distance_look.cpp
   DEPENDS
     olfsearch::plume)
+
+# Every variant of the entropy kernel must round alike: no multiply-add fusion there.
+set_source_files_properties(entropy_kernel.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -1,6 +1,7 @@
 olfsearch_module(plume
   SOURCES
     site.cpp
+    numbers.cpp
     move.cpp
     observation.cpp
     random.cpp

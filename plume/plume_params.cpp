@@ -1,5 +1,7 @@
 #include "plume/plume_params.hpp"
 
+#include "plume/numbers.hpp"
+
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -11,12 +13,7 @@ namespace olfsearch::plume {
 
 namespace {
 
-// The shortest text that reads back as v: what the user typed, in the common case.
-std::string show(double v) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
-}
+std::string show(double v) { return shortest(v); }
 
 void require_probability(const char* name, double v) {
   if (!(v >= 0.0 && v <= 1.0)) {  // also refuses NaN

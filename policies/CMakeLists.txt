@@ -2,13 +2,12 @@ olfsearch_module(policies
   SOURCES
     parameters.cpp
     registry.cpp
+    world_needs.cpp
     lattice_requirement.cpp
     passive.cpp
     max_likelihood.cpp
     cone.cpp
     pruned.cpp
-    entropy_kernel.cpp
-    move_evaluation.cpp
     infotaxis.cpp
     posterior_moves.cpp
     greedy.cpp
@@ -17,10 +16,6 @@ olfsearch_module(policies
     most_likely.cpp
     thompson.cpp
     random_walk.cpp
-    distance_look.cpp
     space_aware_infotaxis.cpp
   DEPENDS
     olfsearch::inference)
-
-# Every variant of the entropy kernel must round alike: no multiply-add fusion there.
-set_source_files_properties(entropy_kernel.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -53,12 +53,12 @@ Decision InfotaxisPolicy::act(const Knowledge& k) {
   if (k.posterior == nullptr) throw std::logic_error("infotaxis needs the posterior");
   world_ = k.world;
   const Settings s = settings();
-  best_value(BeliefView::of(*k.posterior), k.position, s.horizon, s, &scores_, &chosen_);
+  best_value(inference::BeliefView::of(*k.posterior), k.position, s.horizon, s, &scores_, &chosen_);
   spent_ += scores_[chosen_].newly_stranded;
   return Decision::go(scores_[chosen_].move);
 }
 
-double InfotaxisPolicy::best_value(const BeliefView& b, plume::Site from, int depth, const Settings& s,
+double InfotaxisPolicy::best_value(const inference::BeliefView& b, plume::Site from, int depth, const Settings& s,
                                    std::vector<Scored>* scores, std::size_t* chosen) {
   const auto moves = world_->moves();
   const std::size_t level = static_cast<std::size_t>(depth - 1);
@@ -66,12 +66,12 @@ double InfotaxisPolicy::best_value(const BeliefView& b, plume::Site from, int de
   if (looks_.size() < (level + 1) * moves.size()) looks_.resize((level + 1) * moves.size());
   if (scratch_.size() < level) scratch_.resize(level);
 
-  const BeliefTotals t = totals(b);
+  const inference::BeliefTotals t = inference::totals(b);
   // The budget rules the move actually made, so only the root of the tree spends it.
   const bool root = scores != nullptr;
   const bool budgeted = root && s.strand_budget < 1.0;
   const bool strands = s.strand_price > 0.0 || s.strand_cap < 1.0 || budgeted;
-  const double already = budgeted ? stranded_mass(b, *world_, from) : 0.0;
+  const double already = budgeted ? inference::stranded_mass(b, *world_, from) : 0.0;
   // Rounding in the sums must not rule out a move that strands nothing new.
   const double left = s.strand_budget - spent_ + 1e-12;
   std::vector<Scored> local;
@@ -82,18 +82,18 @@ double InfotaxisPolicy::best_value(const BeliefView& b, plume::Site from, int de
   destinations.reserve(moves.size());
   for (const plume::Move m : moves) destinations.push_back(world_->apply(from, m));
   // Only the expected entropies are needed here, never the entropy after each outcome.
-  look_at_expected_entropy(b, t, destinations, std::span<MoveLook>(looks_.data() + level * moves.size(), moves.size()));
+  inference::look_at_expected_entropy(b, t, destinations, std::span<inference::MoveLook>(looks_.data() + level * moves.size(), moves.size()));
 
   for (std::size_t move = 0; move < moves.size(); ++move) {
     const plume::Move m = moves[move];
     const plume::Site dest = destinations[move];
     // Re-read after every deeper level: growing looks_ there moves it.
-    MoveLook& look = looks_[level * moves.size() + move];
+    inference::MoveLook& look = looks_[level * moves.size() + move];
 
     Scored x{m, dest, 0.0, look.expected_entropy, 0.0, true};
     double cost = look.expected_entropy;
     if (strands) {
-      x.stranded = stranded_mass(b, *world_, dest);
+      x.stranded = inference::stranded_mass(b, *world_, dest);
       cost += s.strand_price * x.stranded;
       x.allowed = x.stranded <= s.strand_cap;
       if (budgeted) {
@@ -101,7 +101,7 @@ double InfotaxisPolicy::best_value(const BeliefView& b, plume::Site from, int de
         x.allowed = x.allowed && x.newly_stranded <= left;
       }
     }
-    if (s.distance_weight > 0.0) cost += s.distance_weight * expected_steps(b, *world_, dest).mean_steps;
+    if (s.distance_weight > 0.0) cost += s.distance_weight * inference::expected_steps(b, *world_, dest).mean_steps;
 
     double value = cost;
     if (depth > 1 && s.discount > 0.0) {
@@ -155,7 +155,7 @@ double InfotaxisPolicy::best_value(const BeliefView& b, plume::Site from, int de
           const auto c = b.shape->row_index(dest.y, dest.z) * width + static_cast<std::size_t>(dest.x - box.lo.x);
           sc.weights[static_cast<Eigen::Index>(c)] = 0.0;
         }
-        const BeliefView next{b.shape, sc.weights.data(), sc.log_weights.data(), &sc.segments, b.scale / p};
+        const inference::BeliefView next{b.shape, sc.weights.data(), sc.log_weights.data(), &sc.segments, b.scale / p};
         rest += p * best_value(next, dest, depth - 1, s, nullptr, nullptr);
       }
       value = (1.0 - s.discount) * cost + s.discount * rest;
@@ -190,7 +190,7 @@ double InfotaxisPolicy::best_value(const BeliefView& b, plume::Site from, int de
 // unresolved: the planner would stay, or pace between visited cells, for ever. Only
 // visiting the row's live cells resolves that mass, so the planner steps along the row
 // toward the nearest one (the lower x on a tie). out.size() when not stalled.
-std::size_t InfotaxisPolicy::sweep_move(const BeliefView& b, plume::Site from, const BeliefTotals& t,
+std::size_t InfotaxisPolicy::sweep_move(const inference::BeliefView& b, plume::Site from, const inference::BeliefTotals& t,
                                         const std::vector<Scored>& scores, std::size_t chosen,
                                         const Settings& s) const {
   if (s.stall_gain <= 0.0) return scores.size();

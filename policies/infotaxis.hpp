@@ -40,7 +40,7 @@
 #include <string_view>
 #include <vector>
 
-#include "policies/move_evaluation.hpp"
+#include "inference/move_evaluation.hpp"
 #include "policies/policy.hpp"
 
 namespace olfsearch::policies {
@@ -92,12 +92,12 @@ class InfotaxisPolicy final : public Policy {
 
   // The one-step cost of every move from `from` under belief `b`, and the value of the
   // best one looking `depth` moves ahead.
-  double best_value(const BeliefView& b, plume::Site from, int depth, const Settings& s,
+  double best_value(const inference::BeliefView& b, plume::Site from, int depth, const Settings& s,
                     std::vector<Scored>* scores, std::size_t* chosen);
 
   // The step along the row that ends a budget stall (see stall_gain), as an index into
   // scores; scores.size() when the planner is not stalled.
-  std::size_t sweep_move(const BeliefView& b, plume::Site from, const BeliefTotals& t,
+  std::size_t sweep_move(const inference::BeliefView& b, plume::Site from, const inference::BeliefTotals& t,
                          const std::vector<Scored>& scores, std::size_t chosen, const Settings& s) const;
 
   // Scratch posteriors for the lookahead tree, one per depth level, reused across steps.
@@ -107,7 +107,7 @@ class InfotaxisPolicy final : public Policy {
     std::vector<inference::Posterior::Segment> segments;
   };
   std::vector<Scratch> scratch_;
-  std::vector<MoveLook> looks_;
+  std::vector<inference::MoveLook> looks_;
   std::vector<Scored> scores_;
   std::size_t chosen_ = 0;
   double spent_ = 0.0;

@@ -26,6 +26,7 @@ class MeanDistancePolicy final : public Policy {
 
   std::string name() const override { return std::string(kName); }
   BeliefNeed needs() const override { return BeliefNeed::posterior; }
+  WorldNeeds world_needs() const override { return {.downwind_moves = true}; }
   // Throws std::invalid_argument in the lattice plume.
   void reset(const EpisodeStart& start) override;
   // Throws std::logic_error without a posterior.

@@ -1,5 +1,7 @@
 #include "policies/parameters.hpp"
 
+#include "plume/numbers.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
@@ -8,12 +10,8 @@ namespace olfsearch::policies {
 
 namespace {
 
-// Shortest text that reads back as the same double, so messages show what was given.
-std::string show(double v) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
-}
+// So that messages show what was given.
+std::string show(double v) { return plume::shortest(v); }
 
 std::string declared_names(const std::vector<ParameterSpec>& specs) {
   if (specs.empty()) return "it declares none";

@@ -13,6 +13,7 @@
 #include "plume/site.hpp"
 #include "plume/world.hpp"
 #include "policies/parameters.hpp"
+#include "policies/world_needs.hpp"
 
 namespace olfsearch::policies {
 
@@ -61,6 +62,8 @@ class Policy {
 
   virtual std::string name() const = 0;
   virtual BeliefNeed needs() const = 0;
+  // What the policy needs of its world (policies/world_needs.hpp); the default: any world.
+  virtual WorldNeeds world_needs() const { return {}; }
 
   // Begin a new episode; after reset a policy behaves as if freshly constructed with
   // its current parameters. Throws std::invalid_argument if the policy cannot run in

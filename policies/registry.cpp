@@ -1,5 +1,7 @@
 #include "policies/registry.hpp"
 
+#include "plume/numbers.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -56,22 +58,16 @@ std::vector<std::string_view> split(std::string_view s, char separator) {
 }
 
 double parse_number(std::string_view text, std::string_view parameter, std::string_view spec) {
-  double value = 0.0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value)) {
+  const std::optional<double> value = plume::read_real(text);
+  if (!value) {
     throw std::invalid_argument("policy spec '" + std::string(spec) + "': parameter '" +
                                 std::string(parameter) + "' needs a finite number, got '" +
                                 std::string(text) + "'");
   }
-  return value;
+  return *value;
 }
 
-std::string number(double v) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
-}
+std::string number(double v) { return plume::shortest(v); }
 
 }  // namespace
 

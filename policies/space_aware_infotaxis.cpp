@@ -20,17 +20,17 @@ void SpaceAwareInfotaxisPolicy::reset(const EpisodeStart& start) {
 }
 
 Decision SpaceAwareInfotaxisPolicy::act(const Knowledge& k) {
-  const BeliefView b = BeliefView::of(require_posterior(k, kName));
-  const BeliefTotals t = totals(b);
+  const inference::BeliefView b = inference::BeliefView::of(require_posterior(k, kName));
+  const inference::BeliefTotals t = inference::totals(b);
   const auto moves = k.world->moves();
   destinations_.clear();
   for (const plume::Move m : moves) destinations_.push_back(k.world->apply(k.position, m));
   looks_.resize(moves.size());
-  look_at(b, t, destinations_, looks_);
+  inference::look_at(b, t, destinations_, looks_);
   scores_.clear();
   for (std::size_t j = 0; j < moves.size(); ++j) {
-    const MoveLook& look = looks_[j];
-    mean_distance_after(b, destinations_[j], look, distance_, scratch_);
+    const inference::MoveLook& look = looks_[j];
+    inference::mean_distance_after(b, destinations_[j], look, distance_, scratch_);
     double expected = 0.0;
     for (std::size_t i = 0; i < look.p_outcome.size(); ++i) {
       const double p = look.p_outcome[i];

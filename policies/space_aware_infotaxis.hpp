@@ -18,8 +18,8 @@
 #include <string_view>
 #include <vector>
 
-#include "policies/distance_look.hpp"
-#include "policies/move_evaluation.hpp"
+#include "inference/distance_look.hpp"
+#include "inference/move_evaluation.hpp"
 #include "policies/policy.hpp"
 
 namespace olfsearch::policies {
@@ -33,6 +33,7 @@ class SpaceAwareInfotaxisPolicy final : public Policy {
 
   std::string name() const override { return std::string(kName); }
   BeliefNeed needs() const override { return BeliefNeed::posterior; }
+  WorldNeeds world_needs() const override { return {.downwind_moves = true}; }
   // Throws std::invalid_argument in the lattice plume.
   void reset(const EpisodeStart& start) override;
   // Throws std::logic_error without a posterior.
@@ -44,8 +45,8 @@ class SpaceAwareInfotaxisPolicy final : public Policy {
 
  private:
   std::vector<plume::Site> destinations_;
-  std::vector<MoveLook> looks_;
-  DistanceScratch scratch_;
+  std::vector<inference::MoveLook> looks_;
+  inference::DistanceScratch scratch_;
   std::vector<double> distance_;
   std::vector<double> scores_;
 };

@@ -22,13 +22,17 @@ namespace {
 
 const std::string kBinary = OLFSEARCH_BINARY;
 
-// A report without what depends on how it ran (time, threads, ranks).
+// A report without what depends on how it ran (time, threads, ranks), at any depth; notes
+// for people carry durations too.
 nlohmann::json without_cost(nlohmann::json report) {
   if (report.is_array()) {
     for (auto& r : report) r = without_cost(r);
-    return report;
+  } else if (report.is_object()) {
+    for (const char* key : {"wall_seconds", "episodes_per_second", "threads", "ranks", "notes", "preamble"}) {
+      report.erase(key);
+    }
+    for (auto& [key, value] : report.items()) value = without_cost(value);
   }
-  for (const char* key : {"wall_seconds", "episodes_per_second", "threads", "ranks"}) report.erase(key);
   return report;
 }
 
@@ -59,8 +63,8 @@ class LineCounter {
   long lines_ = 0;
 };
 
-// Starts `argv`, waits until its checkpoint holds at least `records` records, kills it
-// with SIGKILL, and returns how many it held then.
+// Starts `argv`, waits until its checkpoint holds at least `records` lines after its header
+// (records and run declarations), kills it with SIGKILL, and returns how many it held then.
 long kill_after(const std::vector<std::string>& argv, const std::filesystem::path& checkpoint, long records,
                 const ScratchDir& dir) {
   Child child(argv, dir / "killed.out", dir / "killed.err");
@@ -97,7 +101,7 @@ TEST(ResumedRun, AKilledEvaluationResumedWithTheSameCommandEqualsAnUninterrupted
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   EXPECT_NE(resumed.err.find("resuming from the checkpoint"), std::string::npos) << resumed.err;
   EXPECT_NE(resumed.err.find("a torn last line discarded"), std::string::npos) << resumed.err;
-  EXPECT_EQ(count_lines(read_file(checkpoint)), 1 + 100000);
+  EXPECT_EQ(count_lines(read_file(checkpoint)), 2 + 100000);  // the header, the run, its episodes
 
   std::vector<std::string> plain(command.begin(), command.end() - 2);
   const Result uninterrupted = run(with_outputs(plain, dir, "plain"), dir);
@@ -109,7 +113,7 @@ TEST(ResumedRun, AKilledEvaluationResumedWithTheSameCommandEqualsAnUninterrupted
   // Run once more: the checkpoint is complete, so nothing runs and nothing is appended.
   const Result again = run(with_outputs(command, dir, "again"), dir);
   ASSERT_EQ(again.status, 0) << again.err;
-  EXPECT_EQ(count_lines(read_file(checkpoint)), 1 + 100000);
+  EXPECT_EQ(count_lines(read_file(checkpoint)), 2 + 100000);
   EXPECT_EQ(read_file(dir / "again.csv"), read_file(dir / "plain.csv"));
 }
 
@@ -132,6 +136,78 @@ TEST(ResumedRun, AKilledComparisonResumesEveryPolicyFromOneCheckpoint) {
   EXPECT_EQ(read_file(dir / "resumed.csv"), read_file(dir / "plain.csv"));
   EXPECT_EQ(without_cost(nlohmann::json::parse(read_file(dir / "resumed.json"))),
             without_cost(nlohmann::json::parse(read_file(dir / "plain.json"))));
+}
+
+// The tuner's runs are declared as it makes them; a resumed search reads the finished
+// evaluations back, so NLopt sees the same values and asks for the same points.
+TEST(ResumedRun, AKilledTuningResumedWithTheSameCommandEqualsAnUninterruptedOne) {
+  const ScratchDir dir;
+  const std::string checkpoint = (dir / "tune.ckpt").string();
+  const std::vector<std::string> command{
+      kBinary,      "tune",  "--policy",    "pruned", "--param",   "p_c=0.001:0.1:log", "--max-evals", "6",
+      "--start",    "0,30",  "--episodes",  "40000",  "--threads", "2",                 "--seed",      "3",
+      "--fresh-episodes", "2000", "--checkpoint", checkpoint};
+  // Killed during its third evaluation.
+  const long stored = kill_after(command, checkpoint, 2 * 40001 + 100, dir);
+  ASSERT_GE(stored, 2 * 40001 + 100);
+
+  const Result resumed = run(with_outputs(command, dir, "resumed"), dir);
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("resuming from the checkpoint"), std::string::npos) << resumed.err;
+  std::vector<std::string> plain(command.begin(), command.end() - 2);
+  const Result uninterrupted = run(with_outputs(plain, dir, "plain"), dir);
+  ASSERT_EQ(uninterrupted.status, 0) << uninterrupted.err;
+  EXPECT_EQ(without_cost(nlohmann::json::parse(read_file(dir / "resumed.json"))),
+            without_cost(nlohmann::json::parse(read_file(dir / "plain.json"))));
+}
+
+TEST(ResumedRun, AKilledReproductionResumedWithTheSameCommandWritesTheSameData) {
+  const ScratchDir dir;
+  const std::string checkpoint = (dir / "reproduce.ckpt").string();
+  const auto command = [&](const std::string& out, bool with_checkpoint) {
+    std::vector<std::string> argv{kBinary, "reproduce", "--quick", "--out", (dir / out).string()};
+    if (with_checkpoint) argv.insert(argv.end(), {"--checkpoint", checkpoint});
+    return argv;
+  };
+  const long stored = kill_after(command("resumed", true), checkpoint, 3000, dir);
+  ASSERT_GE(stored, 3000);
+  const Result resumed = run(command("resumed", true), dir);
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  const Result uninterrupted = run(command("plain", false), dir);
+  ASSERT_EQ(uninterrupted.status, 0) << uninterrupted.err;
+  int compared = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "plain")) {
+    const std::string name = entry.path().filename().string();
+    const std::filesystem::path other = dir / "resumed" / name;
+    if (entry.path().extension() == ".csv") {
+      EXPECT_EQ(read_file(other), read_file(entry.path())) << name;
+      ++compared;
+    } else if (entry.path().extension() == ".json") {
+      EXPECT_EQ(without_cost(nlohmann::json::parse(read_file(other))),
+                without_cost(nlohmann::json::parse(read_file(entry.path()))))
+          << name;
+      ++compared;
+    }
+  }
+  EXPECT_GE(compared, 10);
+}
+
+// tune and reproduce record every evaluation they made as one experiment, which report lists.
+TEST(RecordedRun, TuneAndReproduceAreRecordedAndListed) {
+  const ScratchDir dir;
+  const std::string db = (dir / "r.db").string();
+  const Result tuned = run({kBinary, "tune", "--policy", "pruned", "--param", "p_c=0.001:0.1:log", "--max-evals", "3",
+                            "--start", "0,20", "--episodes", "200", "--db", db},
+                           dir);
+  ASSERT_EQ(tuned.status, 0) << tuned.err;
+  EXPECT_NE(tuned.out.find("recorded as experiment 1"), std::string::npos) << tuned.out;
+  const Result reproduced = run({kBinary, "reproduce", "--quick", "--out", (dir / "out").string(), "--db", db}, dir);
+  ASSERT_EQ(reproduced.status, 0) << reproduced.err;
+  EXPECT_NE(reproduced.out.find("recorded as experiment 2"), std::string::npos) << reproduced.out;
+  const Result listed = run({kBinary, "report", "--db", db}, dir);
+  ASSERT_EQ(listed.status, 0) << listed.err;
+  EXPECT_NE(listed.out.find("tune"), std::string::npos) << listed.out;
+  EXPECT_NE(listed.out.find("reproduce"), std::string::npos) << listed.out;
 }
 
 }  // namespace

@@ -17,7 +17,7 @@
 
 #include "eval/evaluator.hpp"
 #include "eval/scenario.hpp"
-#include "eval/statistics.hpp"
+#include "stats/statistics.hpp"
 #include "policies/registry.hpp"
 #include "tests/support/statistics.hpp"
 
@@ -34,7 +34,7 @@ constexpr long kMaxSteps = 10'000'000;
 const double kZ = testing::z_quantile(2e-3);
 
 struct Measured {
-  Summary summary;
+  stats::Summary summary;
   double log_mean = 0.0;
   double log_se = 0.0;  // se of log(mean), by the delta method
 };
@@ -48,8 +48,8 @@ Measured measure(const std::string& policy, plume::Site start) {
   o.threads = 2;
   const auto p = policies::builtin_registry().create(policy);
   const Evaluation e = evaluate(make_lattice_scenario(c), *p, kEpisodes, o);
-  Measured m{summarise(e.records)};
-  const SearchTimeStatistics& t = m.summary.search_time;
+  Measured m{stats::summarise(e.records)};
+  const stats::SearchTimeStatistics& t = m.summary.search_time;
   m.log_mean = std::log(t.mean);
   m.log_se = t.std / (t.mean * std::sqrt(static_cast<double>(t.count)));
   return m;

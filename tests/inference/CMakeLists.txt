@@ -5,3 +5,5 @@ foreach(unit likelihood lattice_likelihood posterior posterior_predictive)
 endforeach()
 olfsearch_test(inference_isotropic_likelihood_test SOURCES isotropic_likelihood_test.cpp
                DEPENDS olfsearch::inference olfsearch_test_support)
+# The expected-entropy kernel: every compiled variant sums alike.
+olfsearch_test(inference_entropy_kernel_test SOURCES entropy_kernel_test.cpp DEPENDS olfsearch::policies)

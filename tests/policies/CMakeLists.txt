@@ -1,6 +1,6 @@
 # tests of policies/ (one binary per source file under test)
 olfsearch_test(policies_infotaxis_test SOURCES infotaxis_test.cpp DEPENDS olfsearch::policies)
-foreach(unit parameters registry passive cone pruned max_likelihood entropy_kernel)
+foreach(unit parameters registry passive cone pruned max_likelihood)
   olfsearch_test(policies_${unit}_test SOURCES ${unit}_test.cpp DEPENDS olfsearch::policies)
 endforeach()
 # The heuristics of the isotropic benchmark (Loisy & Eloy 2022) and what they share.

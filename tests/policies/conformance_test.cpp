@@ -5,7 +5,7 @@
 // episode for the policies that never miss, and otherwise at the rate the policy's own
 // allowance states. The same contract holds in the isotropic benchmark's world, in 1, 2
 // and 3 dimensions, for every policy that runs there; a policy refuses a world (its
-// reset() throws) exactly when it is listed as refusing it below.
+// reset() throws) exactly when its declared WorldNeeds say it cannot run there.
 
 #include <cstdlib>
 #include <map>
@@ -43,19 +43,6 @@ eval::Scenario isotropic(int dims, double lambda, int grid, long max_steps) {
   return eval::make_isotropic_scenario(config);
 }
 
-// The policies that refuse a world, and why.
-const std::set<std::string>& lattice_refusals() {
-  // They weigh the distance to the source, which means nothing for the sources a lattice
-  // searcher has passed (it never moves downwind).
-  static const std::set<std::string> names{"space-aware-infotaxis", "mean-distance"};
-  return names;
-}
-const std::set<std::string>& isotropic_refusals() {
-  // They read the wind direction of a lattice hit, which the isotropic world has not.
-  static const std::set<std::string> names{"passive", "cone", "pruned"};
-  return names;
-}
-
 void expect_same(const eval::Trajectory& a, const eval::Trajectory& b) {
   EXPECT_EQ(a.source, b.source);
   ASSERT_EQ(a.points.size(), b.points.size());
@@ -69,8 +56,9 @@ void expect_same(const eval::Trajectory& a, const eval::Trajectory& b) {
 class PolicyConformance : public ::testing::TestWithParam<std::string> {
  protected:
   std::unique_ptr<Policy> make() const { return builtin_registry().create(GetParam()); }
-  bool runs_on_lattice() const { return lattice_refusals().count(GetParam()) == 0; }
-  bool runs_on_isotropic() const { return isotropic_refusals().count(GetParam()) == 0; }
+  // What the policy declares (policies/world_needs.hpp), read rather than listed here.
+  bool runs_on_lattice() const { return can_run_in(make()->world_needs(), *lattice({0, 8}, 100).world); }
+  bool runs_on_isotropic() const { return can_run_in(make()->world_needs(), *isotropic(2, 1.0, 0, 100).world); }
 };
 
 #define SKIP_UNLESS(runs, world) \

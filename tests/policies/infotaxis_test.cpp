@@ -16,7 +16,7 @@
 #include "plume/exact_sampler.hpp"
 #include "plume/isotropic_world.hpp"
 #include "plume/lattice_world.hpp"
-#include "policies/move_evaluation.hpp"
+#include "inference/move_evaluation.hpp"
 
 namespace olfsearch::policies {
 namespace {
@@ -69,12 +69,12 @@ class ExpectedEntropy : public ::testing::TestWithParam<std::string> {};
 TEST_P(ExpectedEntropy, EqualsExplicitPosteriorCopiesUpdatedPerOutcome) {
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     const Episode e = small_episode(GetParam(), seed, 3);
-    const BeliefView view = BeliefView::of(e.posterior);
-    const BeliefTotals t = totals(view);
+    const inference::BeliefView view = inference::BeliefView::of(e.posterior);
+    const inference::BeliefTotals t = inference::totals(view);
     for (const plume::Move m : e.world->moves()) {
       const Site dest = e.world->apply(e.position, m);
-      MoveLook look;
-      look_at(view, t, dest, look);
+      inference::MoveLook look;
+      inference::look_at(view, t, dest, look);
       const inference::Predictive pred = e.posterior.predictive(dest);
       EXPECT_NEAR(look.p_found, pred.found, 1e-12);
       for (std::size_t k = 0; k < look.p_outcome.size(); ++k) {
@@ -84,8 +84,8 @@ TEST_P(ExpectedEntropy, EqualsExplicitPosteriorCopiesUpdatedPerOutcome) {
       EXPECT_NEAR(look.expected_entropy, brute, 1e-9) << "seed " << seed << " move " << plume::to_string(m);
 
       // The planner's shortcut (no entropy per outcome, one outcome by complement).
-      MoveLook quick;
-      look_at_expected_entropy(view, t, std::span<const Site>(&dest, 1), std::span<MoveLook>(&quick, 1));
+      inference::MoveLook quick;
+      inference::look_at_expected_entropy(view, t, std::span<const Site>(&dest, 1), std::span<inference::MoveLook>(&quick, 1));
       EXPECT_NEAR(quick.p_found, pred.found, 1e-12);
       for (std::size_t k = 0; k < quick.p_outcome.size(); ++k) {
         EXPECT_NEAR(quick.p_outcome[k], pred.outcome[k], 1e-12) << "outcome " << k;
@@ -120,15 +120,15 @@ TEST(ExpectedEntropyIsotropic, BothLooksEqualExplicitPosteriorCopies) {
       r = next;
       posterior.update(r, world->observe(start.source, r, rng));
     }
-    const BeliefView view = BeliefView::of(posterior);
-    const BeliefTotals t = totals(view);
+    const inference::BeliefView view = inference::BeliefView::of(posterior);
+    const inference::BeliefTotals t = inference::totals(view);
     for (const plume::Move m : world->moves()) {
       const Site dest = world->apply(r, m);
       const double brute = brute_force_expected_entropy(posterior, dest);
-      MoveLook full;
-      look_at(view, t, dest, full);
-      MoveLook quick;
-      look_at_expected_entropy(view, t, std::span<const Site>(&dest, 1), std::span<MoveLook>(&quick, 1));
+      inference::MoveLook full;
+      inference::look_at(view, t, dest, full);
+      inference::MoveLook quick;
+      inference::look_at_expected_entropy(view, t, std::span<const Site>(&dest, 1), std::span<inference::MoveLook>(&quick, 1));
       EXPECT_NEAR(full.expected_entropy, brute, 1e-9) << "seed " << seed;
       EXPECT_NEAR(quick.expected_entropy, brute, 1e-9) << "seed " << seed;
       const inference::Predictive pred = posterior.predictive(dest);
@@ -250,13 +250,13 @@ struct BayesianSearches {
     k.posterior = &posterior;
     Outcome out;
     for (long step = 0; step < kStepLimit; ++step) {
-      const BeliefView view = BeliefView::of(posterior);
+      const inference::BeliefView view = inference::BeliefView::of(posterior);
       const double spent_before = policy.budget_spent();
       const plume::Move m = policy.act(k).move;
       check(policy, spent_before);
       const Site dest = world->apply(k.position, m);
       out.newly_stranded_sum +=
-          stranded_mass(view, *world, dest) - stranded_mass(view, *world, k.position);
+          inference::stranded_mass(view, *world, dest) - inference::stranded_mass(view, *world, k.position);
       k.position = dest;
       if (dest == source) break;
       out.stranded = out.stranded || !world->can_reach(source, dest);

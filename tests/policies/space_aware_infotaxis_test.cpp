@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "plume/lattice_world.hpp"
-#include "policies/distance_look.hpp"
+#include "inference/distance_look.hpp"
 #include "tests/policies/isotropic_fixture.hpp"
 
 namespace olfsearch::policies {
@@ -25,15 +25,15 @@ TEST(SpaceAwareValue, IsLogTwoOfTheDistancePlusTheCellsToSweep) {
 TEST(MeanDistanceAfter, MatchesUpdatedCopiesOfThePosterior) {
   for (int dims : {1, 2, 3}) {
     const auto search = isotropic_search(isotropic_params(dims, 1.0, 9), 31, 4);
-    const BeliefView b = BeliefView::of(search.posterior);
-    const BeliefTotals t = totals(b);
-    MoveLook look;
-    DistanceScratch scratch;
+    const inference::BeliefView b = inference::BeliefView::of(search.posterior);
+    const inference::BeliefTotals t = inference::totals(b);
+    inference::MoveLook look;
+    inference::DistanceScratch scratch;
     std::vector<double> distance;
     for (const plume::Move m : search.world->moves()) {
       const plume::Site dest = search.world->apply(search.position, m);
-      look_at(b, t, dest, look);
-      mean_distance_after(b, dest, look, distance, scratch);
+      inference::look_at(b, t, dest, look);
+      inference::mean_distance_after(b, dest, look, distance, scratch);
       for (int k = 0; k < search.posterior.likelihood().outcome_count(); ++k) {
         if (look.p_outcome[static_cast<std::size_t>(k)] <= 1e-300) continue;
         inference::Posterior after = search.posterior;

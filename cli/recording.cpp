@@ -1,0 +1,26 @@
+#include "cli/recording.hpp"
+
+#include <iostream>
+#include <utility>
+
+namespace olfsearch::cli {
+
+std::unique_ptr<run::BatchRunner> open_runner(std::string command, nlohmann::json job, const std::string& checkpoint,
+                                              const std::string& db) {
+  auto runner = std::make_unique<run::BatchRunner>(
+      run::BatchRequest{.command = std::move(command), .job = std::move(job), .checkpoint = checkpoint, .store = db});
+  if (const auto resumed = runner->resumed(); resumed && (resumed->episodes > 0 || resumed->discarded_torn_line)) {
+    std::cerr << "olfsearch: resuming from the checkpoint '" << checkpoint << "': " << resumed->episodes << " of "
+              << runner->declared_episodes() << " episodes of its runs done"
+              << (resumed->discarded_torn_line ? " (a torn last line discarded)" : "") << "\n";
+  }
+  return runner;
+}
+
+void record_runs(run::BatchRunner& runner) {
+  if (const auto id = runner.record()) {
+    std::cout << "recorded as experiment " << *id << " in " << runner.store_path().string() << "\n";
+  }
+}
+
+}  // namespace olfsearch::cli

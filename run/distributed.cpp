@@ -1,0 +1,436 @@
+#include "run/distributed.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <utility>
+
+#ifdef OLFSEARCH_WITH_MPI
+#include <mpi.h>
+#endif
+
+#include "run/fnv1a.hpp"
+#include "eval/progress.hpp"
+
+namespace olfsearch::run {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Sorts the journal's records and checks them against the run; returns the indices
+// still to run, ascending.
+std::vector<std::uint64_t> pending_indices(std::uint64_t episodes, std::vector<eval::EpisodeRecord>& finished) {
+  std::sort(finished.begin(), finished.end(),
+            [](const eval::EpisodeRecord& a, const eval::EpisodeRecord& b) { return a.index < b.index; });
+  std::vector<std::uint64_t> pending;
+  pending.reserve(episodes - std::min<std::uint64_t>(episodes, finished.size()));
+  std::uint64_t next = 0;
+  for (std::size_t k = 0; k < finished.size(); ++k) {
+    const std::uint64_t index = finished[k].index;
+    if (index >= episodes) {
+      throw std::invalid_argument("a finished record has episode index " + std::to_string(index) +
+                                  ", beyond the run's " + std::to_string(episodes) + " episodes");
+    }
+    if (k > 0 && finished[k - 1].index == index) {
+      throw std::invalid_argument("episode " + std::to_string(index) + " is finished twice");
+    }
+    for (; next < index; ++next) pending.push_back(next);
+    next = index + 1;
+  }
+  for (; next < episodes; ++next) pending.push_back(next);
+  return pending;
+}
+
+std::vector<eval::EpisodeRecord> merged(std::vector<eval::EpisodeRecord> finished, std::vector<eval::EpisodeRecord> fresh) {
+  std::vector<eval::EpisodeRecord> all = std::move(finished);
+  all.insert(all.end(), std::make_move_iterator(fresh.begin()), std::make_move_iterator(fresh.end()));
+  std::sort(all.begin(), all.end(), [](const eval::EpisodeRecord& a, const eval::EpisodeRecord& b) { return a.index < b.index; });
+  return all;
+}
+
+// A job of one: the evaluator, on the episodes the journal lacks.
+eval::Evaluation evaluate_here(const eval::Scenario& scenario, const policies::Policy& policy, std::uint64_t episodes,
+                         const eval::EvaluatorOptions& options, RunJournal journal) {
+  const eval::Evaluator evaluator(scenario, policy, options);
+  eval::Evaluation evaluation;
+  evaluation.config = evaluator.run_config(episodes);
+  const auto started = Clock::now();
+  const std::vector<std::uint64_t> pending = pending_indices(episodes, journal.finished);
+  evaluation.threads = evaluator.threads_for(std::max<std::size_t>(pending.size(), 1));
+  std::vector<eval::EpisodeRecord> fresh = evaluator.run(pending, journal.sink);
+  evaluation.records = merged(std::move(journal.finished), std::move(fresh));
+  evaluation.wall_seconds = seconds_since(started);
+  return evaluation;
+}
+
+#ifdef OLFSEARCH_WITH_MPI
+
+constexpr int kWorkTag = 1;     // rank 0 -> rank: ranges [begin, end) of indices; none: stop
+constexpr int kRecordsTag = 2;  // rank -> rank 0: the records of the last chunk (none at first)
+constexpr std::chrono::microseconds kPollInterval{200};
+constexpr std::chrono::microseconds kIdlePollInterval{2000};  // at the end, when latency is no matter
+constexpr std::chrono::milliseconds kAbortDrainTime{250};     // before MPI_Abort, for the error line
+constexpr std::chrono::milliseconds kProgressInterval{250};
+// Broadcast in pieces, since MPI counts are ints.
+constexpr std::size_t kBroadcastPiece = std::size_t{1} << 30;
+
+// Records as bytes: six 64-bit words (index, seed, steps, status, hits, error length),
+// then the error's bytes. Ranks run the same binary, so native byte order serves.
+void pack(const eval::EpisodeRecord& r, std::vector<char>& out) {
+  const std::uint64_t words[6] = {r.index,
+                                  r.seed,
+                                  static_cast<std::uint64_t>(r.steps),
+                                  static_cast<std::uint64_t>(r.status),
+                                  static_cast<std::uint64_t>(r.hits),
+                                  r.error.size()};
+  const std::size_t at = out.size();
+  out.resize(at + sizeof words + r.error.size());
+  std::memcpy(out.data() + at, words, sizeof words);
+  std::memcpy(out.data() + at + sizeof words, r.error.data(), r.error.size());
+}
+
+std::vector<eval::EpisodeRecord> unpack(const std::vector<char>& bytes) {
+  std::vector<eval::EpisodeRecord> records;
+  std::size_t at = 0;
+  std::uint64_t words[6];
+  while (at < bytes.size()) {
+    std::memcpy(words, bytes.data() + at, sizeof words);
+    at += sizeof words;
+    eval::EpisodeRecord r;
+    r.index = words[0];
+    r.seed = words[1];
+    r.steps = static_cast<long>(words[2]);
+    r.status = static_cast<eval::EpisodeStatus>(words[3]);
+    r.hits = static_cast<long>(words[4]);
+    r.error.assign(bytes.data() + at, words[5]);
+    at += words[5];
+    records.push_back(std::move(r));
+  }
+  return records;
+}
+
+// Non-blocking operations completed by polling with sleeps in between: MPI's own
+// blocking calls spin, which would take a core from the ranks still computing.
+void wait_for(MPI_Request& request, std::chrono::microseconds interval = kPollInterval) {
+  int done = 0;
+  for (;;) {
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (done != 0) return;
+    std::this_thread::sleep_for(interval);
+  }
+}
+
+void send(const void* data, std::size_t count, MPI_Datatype type, int destination, int tag) {
+  MPI_Request request;
+  MPI_Isend(data, static_cast<int>(count), type, destination, tag, MPI_COMM_WORLD, &request);
+  wait_for(request);
+}
+
+// Receives one message of `tag` from `source`, whatever its length.
+template <class T>
+std::vector<T> receive(int source, int tag, MPI_Datatype type) {
+  int arrived = 0;
+  MPI_Status status;
+  for (;;) {
+    MPI_Iprobe(source, tag, MPI_COMM_WORLD, &arrived, &status);
+    if (arrived != 0) break;
+    std::this_thread::sleep_for(kPollInterval);
+  }
+  int count = 0;
+  MPI_Get_count(&status, type, &count);
+  std::vector<T> data(static_cast<std::size_t>(count));
+  MPI_Recv(data.data(), count, type, source, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  return data;
+}
+
+void broadcast(void* data, std::size_t bytes) {
+  auto* at = static_cast<char*>(data);
+  for (std::size_t done = 0; done < bytes;) {
+    const std::size_t piece = std::min(kBroadcastPiece, bytes - done);
+    MPI_Request request;
+    MPI_Ibcast(at + done, static_cast<int>(piece), MPI_BYTE, 0, MPI_COMM_WORLD, &request);
+    wait_for(request);
+    done += piece;
+  }
+}
+
+std::uint64_t all_reduce(std::uint64_t value, MPI_Op op) {
+  std::uint64_t result = 0;
+  MPI_Request request;
+  MPI_Iallreduce(&value, &result, 1, MPI_UINT64_T, op, MPI_COMM_WORLD, &request);
+  wait_for(request);
+  return result;
+}
+
+// A chunk as ranges [begin, end): pending indices are mostly consecutive.
+std::vector<std::uint64_t> to_ranges(std::span<const std::uint64_t> indices) {
+  std::vector<std::uint64_t> ranges;
+  for (std::size_t k = 0; k < indices.size(); ++k) {
+    if (k == 0 || indices[k] != ranges.back()) {
+      ranges.push_back(indices[k]);
+      ranges.push_back(indices[k] + 1);
+    } else {
+      ++ranges.back();
+    }
+  }
+  return ranges;
+}
+
+std::vector<std::uint64_t> from_ranges(const std::vector<std::uint64_t>& ranges) {
+  std::vector<std::uint64_t> indices;
+  for (std::size_t k = 0; k + 1 < ranges.size(); k += 2) {
+    for (std::uint64_t i = ranges[k]; i < ranges[k + 1]; ++i) indices.push_back(i);
+  }
+  return indices;
+}
+
+// Deals the pending indices in chunks, to rank 0's own worker and to the other ranks.
+class ChunkDealer {
+ public:
+  ChunkDealer(std::vector<std::uint64_t> pending, int ranks)
+      : pending_(std::move(pending)),
+        chunk_(std::clamp<std::uint64_t>(pending_.size() / (16 * static_cast<std::uint64_t>(ranks)), 1, kMaxChunk)) {}
+
+  // The next chunk; empty when all are dealt or after cancel().
+  std::vector<std::uint64_t> next() {
+    const std::lock_guard lock(mutex_);
+    const std::size_t begin = dealt_;
+    dealt_ = std::min(pending_.size(), dealt_ + chunk_);
+    return {pending_.begin() + static_cast<std::ptrdiff_t>(begin),
+            pending_.begin() + static_cast<std::ptrdiff_t>(dealt_)};
+  }
+  void cancel() {
+    const std::lock_guard lock(mutex_);
+    dealt_ = pending_.size();
+  }
+  std::size_t size() const { return pending_.size(); }
+
+ private:
+  std::mutex mutex_;
+  const std::vector<std::uint64_t> pending_;
+  const std::uint64_t chunk_;
+  std::size_t dealt_ = 0;
+};
+
+// Rank 0: deals chunks to the other ranks from the main thread (the only one that calls
+// MPI) while a second thread runs chunks here; every record goes through `deliver`.
+std::vector<eval::EpisodeRecord> coordinate(const eval::Evaluator& evaluator, std::vector<std::uint64_t> pending, int ranks,
+                                      const eval::RecordSink& sink, const eval::EvaluatorOptions& options) {
+  ChunkDealer dealer(std::move(pending), ranks);
+  std::mutex mutex;
+  std::vector<eval::EpisodeRecord> collected;
+  collected.reserve(dealer.size());
+  std::atomic<std::size_t> done{0};
+  const auto deliver = [&](const eval::EpisodeRecord& r) {
+    const std::lock_guard lock(mutex);
+    if (sink) sink(r);
+    collected.push_back(r);
+    done.fetch_add(1, std::memory_order_relaxed);
+  };
+
+  std::exception_ptr local_failure;
+  std::atomic<bool> local_failed{false};
+  std::atomic<bool> local_running{true};
+  std::jthread local([&] {
+    try {
+      for (auto chunk = dealer.next(); !chunk.empty(); chunk = dealer.next()) evaluator.run(chunk, deliver);
+    } catch (...) {
+      local_failure = std::current_exception();
+      local_failed = true;
+    }
+    local_running = false;
+  });
+
+  std::optional<eval::ProgressLine> line;
+  if (options.progress != nullptr) line.emplace(*options.progress, dealer.size(), options.progress_label);
+  auto shown = Clock::now();
+  try {
+    for (int active = ranks - 1; (active > 0 && !local_failed) || local_running;) {
+      int arrived = 0;
+      MPI_Status status;
+      if (active > 0 && !local_failed) MPI_Iprobe(MPI_ANY_SOURCE, kRecordsTag, MPI_COMM_WORLD, &arrived, &status);
+      if (arrived == 0) {
+        if (line && Clock::now() - shown >= kProgressInterval) {
+          line->update(done);
+          shown = Clock::now();
+        }
+        std::this_thread::sleep_for(kPollInterval);
+        continue;
+      }
+      const std::vector<char> bytes = receive<char>(status.MPI_SOURCE, kRecordsTag, MPI_BYTE);
+      for (const eval::EpisodeRecord& r : unpack(bytes)) deliver(r);
+      const std::vector<std::uint64_t> chunk = dealer.next();
+      const std::vector<std::uint64_t> ranges = to_ranges(chunk);
+      send(ranges.data(), ranges.size(), MPI_UINT64_T, status.MPI_SOURCE, kWorkTag);
+      if (chunk.empty()) --active;
+    }
+  } catch (...) {
+    dealer.cancel();
+    throw;  // the jthread joins
+  }
+  local.join();
+  if (local_failure) std::rethrow_exception(local_failure);
+  if (line) line->finish(done);
+  return collected;
+}
+
+// Every other rank: asks for chunks and returns their records until told to stop.
+void work(const eval::Evaluator& evaluator) {
+  std::vector<char> bytes;  // none: the first request
+  for (;;) {
+    send(bytes.data(), bytes.size(), MPI_BYTE, 0, kRecordsTag);
+    const std::vector<std::uint64_t> chunk = from_ranges(receive<std::uint64_t>(0, kWorkTag, MPI_UINT64_T));
+    if (chunk.empty()) return;
+    bytes.clear();
+    for (const eval::EpisodeRecord& r : evaluator.run(chunk)) pack(r, bytes);
+  }
+}
+
+eval::Evaluation evaluate_over_job(const eval::Scenario& scenario, const policies::Policy& policy, std::uint64_t episodes,
+                             const eval::EvaluatorOptions& options, RunJournal journal) {
+  const int rank = process_rank();
+  const int ranks = process_count();
+  eval::EvaluatorOptions quiet = options;
+  quiet.progress = nullptr;
+  const eval::Evaluator evaluator(scenario, policy, quiet);
+  eval::Evaluation evaluation;
+  evaluation.config = evaluator.run_config(episodes);
+  evaluation.ranks = static_cast<unsigned>(ranks);
+
+  // Every rank learns whether all run the same configuration (the largest hash, and the
+  // largest complement, equal its own on every rank exactly when all hashes are equal).
+  const std::uint64_t hash = fnv1a64(nlohmann::json(evaluation.config).dump());
+  const bool same = all_reduce(hash, MPI_MAX) == hash && all_reduce(~hash, MPI_MAX) == ~hash;
+  if (!same) throw std::invalid_argument("the ranks of the MPI job were started with different runs");
+  const std::uint64_t threads = evaluator.threads_for(std::max<std::uint64_t>(episodes / ranks, 1));
+  evaluation.threads = static_cast<unsigned>(all_reduce(threads, MPI_SUM));
+
+  const auto started = Clock::now();
+  std::vector<char> bytes;
+  std::uint64_t header[2] = {0, 0};  // bytes of all records, wall seconds (as bits)
+  if (rank == 0) {
+    std::vector<std::uint64_t> pending = pending_indices(episodes, journal.finished);
+    std::vector<eval::EpisodeRecord> fresh = coordinate(evaluator, std::move(pending), ranks, journal.sink, options);
+    const std::vector<eval::EpisodeRecord> all = merged(std::move(journal.finished), std::move(fresh));
+    bytes.reserve(all.size() * 6 * sizeof(std::uint64_t));
+    for (const eval::EpisodeRecord& r : all) pack(r, bytes);
+    const double wall = seconds_since(started);
+    header[0] = bytes.size();
+    std::memcpy(&header[1], &wall, sizeof wall);
+  } else {
+    work(evaluator);
+  }
+  broadcast(header, sizeof header);
+  bytes.resize(header[0]);
+  broadcast(bytes.data(), bytes.size());
+  evaluation.records = unpack(bytes);
+  std::memcpy(&evaluation.wall_seconds, &header[1], sizeof evaluation.wall_seconds);
+  return evaluation;
+}
+
+#endif  // OLFSEARCH_WITH_MPI
+
+}  // namespace
+
+bool launched_by_mpirun() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE"}) {
+    if (std::getenv(name) != nullptr) return true;
+  }
+  return false;
+}
+
+MpiSession::MpiSession([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv) {
+#ifdef OLFSEARCH_WITH_MPI
+  if (!launched_by_mpirun()) return;
+  int provided = 0;
+  if (MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS) {
+    throw std::runtime_error("cannot join the MPI job (MPI_Init_thread failed)");
+  }
+  joined_ = true;
+#endif
+}
+
+MpiSession::~MpiSession() {
+#ifdef OLFSEARCH_WITH_MPI
+  int finalized = 0;
+  if (!joined_ || MPI_Finalized(&finalized) != MPI_SUCCESS || finalized != 0) return;
+  // MPI_Finalize waits for every rank, spinning: a rank done early would take a core
+  // from rank 0 while it writes the outputs. Waiting here first, asleep, avoids that.
+  MPI_Request request;
+  if (MPI_Ibarrier(MPI_COMM_WORLD, &request) == MPI_SUCCESS) wait_for(request, kIdlePollInterval);
+  MPI_Finalize();
+#endif
+}
+
+int MpiSession::rank() const { return process_rank(); }
+int MpiSession::size() const { return process_count(); }
+
+void MpiSession::abort([[maybe_unused]] int status) const {
+#ifdef OLFSEARCH_WITH_MPI
+  if (joined_ && size() > 1) {
+    // MPI_Abort may kill the job before the launcher has forwarded what this process
+    // wrote last (Open MPI says as much), and that is the error line: give it the time.
+    // Exiting instead would forward it for sure, but leave the other ranks waiting for
+    // ever under a launcher that does not end the job when one process fails.
+    std::fflush(nullptr);
+    std::this_thread::sleep_for(kAbortDrainTime);
+    MPI_Abort(MPI_COMM_WORLD, status);
+  }
+#endif
+}
+
+int process_rank() {
+#ifdef OLFSEARCH_WITH_MPI
+  int initialized = 0;
+  int finalized = 0;
+  MPI_Initialized(&initialized);
+  MPI_Finalized(&finalized);
+  if (initialized != 0 && finalized == 0) {
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    return rank;
+  }
+#endif
+  return 0;
+}
+
+int process_count() {
+#ifdef OLFSEARCH_WITH_MPI
+  int initialized = 0;
+  int finalized = 0;
+  MPI_Initialized(&initialized);
+  MPI_Finalized(&finalized);
+  if (initialized != 0 && finalized == 0) {
+    int size = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    return size;
+  }
+#endif
+  return 1;
+}
+
+eval::Evaluation evaluate_across_ranks(const eval::Scenario& scenario, const policies::Policy& policy, std::uint64_t episodes,
+                                 const eval::EvaluatorOptions& options, RunJournal journal) {
+  if (episodes == 0) throw std::invalid_argument("an evaluation needs at least one episode");
+#ifdef OLFSEARCH_WITH_MPI
+  if (process_count() > 1) return evaluate_over_job(scenario, policy, episodes, options, std::move(journal));
+#endif
+  return evaluate_here(scenario, policy, episodes, options, std::move(journal));
+}
+
+}  // namespace olfsearch::run

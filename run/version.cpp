@@ -1,0 +1,11 @@
+#include "run/version.hpp"
+
+#ifndef OLFSEARCH_VERSION
+#error "OLFSEARCH_VERSION must be defined by the build (eval/CMakeLists.txt)"
+#endif
+
+namespace olfsearch::run {
+
+std::string_view olfsearch_version() { return OLFSEARCH_VERSION; }
+
+}  // namespace olfsearch::run

@@ -1,0 +1,19 @@
+# tests of run/ (one binary per source file under test)
+olfsearch_test(run_checkpoint_test SOURCES checkpoint_test.cpp DEPENDS olfsearch::run)
+olfsearch_test(run_results_store_test SOURCES results_store_test.cpp DEPENDS olfsearch::run SQLite::SQLite3)
+olfsearch_test(run_distributed_test SOURCES distributed_test.cpp DEPENDS olfsearch::run)
+olfsearch_test(run_batch_runner_test SOURCES batch_runner_test.cpp DEPENDS olfsearch::run)
+# A change of structure moves no output: the records and statistics of make run's
+# comparisons, an isotropic compare, a tune, reproduce --quick and (with MPI) a 2-rank run,
+# against the digests recorded before the modules were split (tests/data/).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  set(outputs_mpiexec "")
+  if(OLFSEARCH_USE_MPI AND MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+    set(outputs_mpiexec ${MPIEXEC_EXECUTABLE})
+  endif()
+  add_test(NAME run_outputs_unchanged_test
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/outputs_unchanged_test.py
+                   $<TARGET_FILE:olfsearch> ${PROJECT_SOURCE_DIR}/tests/data/outputs_unchanged.json ${outputs_mpiexec})
+  set_tests_properties(run_outputs_unchanged_test PROPERTIES LABELS slow)
+endif()

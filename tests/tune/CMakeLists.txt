@@ -1,0 +1,2 @@
+# tests of tune/
+olfsearch_test(tune_tuner_test SOURCES tuner_test.cpp DEPENDS olfsearch::tune)

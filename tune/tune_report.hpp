@@ -1,0 +1,42 @@
+#pragma once
+// Reports of a tuning run: JSON for programs, a table for people (one row per evaluation,
+// printed as the search goes, and a summary), and the trace as CSV.
+//
+// The JSON object holds: policy, policy_spec (where the search started), scenario, start,
+// parameters [{name, lower, upper, scale, initial}], algorithm, nlopt_algorithm,
+// objective, objective_over ("found episodes"), max_miss (null without a cap), cap_on,
+// constraint ("constraint", "penalty" or "none"), episodes, seed, fresh_episodes,
+// fresh_seed, max_evals, x_tolerance, initial_step, restarts, runs [{start,
+// initial_step, constraint_margin, nlopt_result, stop_reason, evaluations,
+// nlopt_evaluations}] (the first
+// run and every restart), ended ("budget", "converged" or "error": why the search as a
+// whole ended), stop_reason (the last run's NLopt result), nlopt_result,
+// nlopt_evaluations, nlopt_optimum {name: value}, nlopt_value, error (null unless the
+// search stopped on one), feasible, evaluations, best {evaluation, params, policy_spec,
+// in_search {...}, fresh {...}} where each estimate is {seed, episodes, found, objective,
+// objective_ci95, miss_rate, miss_rate_ci95, feasible}, in_search_report and
+// fresh_report (eval/report.hpp's object of those runs), trace [{evaluation, params,
+// objective, objective_ci95, miss_rate, miss_rate_ci95, found, feasible, penalised,
+// nlopt_value, wall_seconds}], and wall_seconds. Undefined numbers are null.
+
+#include <ostream>
+
+#include <nlohmann/json.hpp>
+
+#include "tune/tuner.hpp"
+
+namespace olfsearch::tune {
+
+nlohmann::json to_json(const TuneResult& result);
+
+// The header of the table of evaluations, and one row of it.
+void print_trace_header(std::ostream& out, const TunerOptions& options);
+void print_trace_row(std::ostream& out, const TunerOptions& options, const TunePoint& point);
+// The final summary: best point, in-search beside fresh, stopping reason, feasibility.
+void print_tune_summary(std::ostream& out, const TuneResult& result);
+
+// One CSV row per evaluation: evaluation, each parameter, objective, its interval, miss
+// rate, its interval, found, feasible, penalised, nlopt_value, wall_seconds.
+void write_trace_csv(std::ostream& out, const TuneResult& result);
+
+}  // namespace olfsearch::tune
