@@ -6,6 +6,7 @@ olfsearch_module(eval
     scenario.cpp
     isotropic_scenario.cpp
     episode.cpp
+    worker_pool.cpp
     evaluator.cpp
     run_config.cpp
     progress.cpp
