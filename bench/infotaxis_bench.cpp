@@ -3,7 +3,7 @@
 // every live cell calling Likelihood::probability() and std::log per cell and outcome.
 // Bytes processed count what the decision streams per move and live cell: the weight, the
 // table of the observation's entropy and the tables of the three outcomes not derived by
-// complement (policies/move_evaluation.hpp, look_at_expected_entropy), so the figure
+// complement (inference/move_evaluation.hpp, look_at_expected_entropy), so the figure
 // reads against the triad of bandwidth_bench.cpp.
 #include <benchmark/benchmark.h>
 

@@ -76,7 +76,7 @@ struct BatchOptions {
   std::string checkpoint;  // file of finished episodes to resume from (add_recording_options)
   std::string db;          // results store to record the experiment in (add_recording_options)
 
-  // Rollouts for the variance-reduced mean (eval/survival_estimator.hpp): "auto" runs as
+  // Rollouts for the variance-reduced mean (stats/survival_estimator.hpp): "auto" runs as
   // many as episodes when the scenario's posterior is exact (the isotropic model) in a job
   // of one process, and none otherwise; a number runs that many (add_rollout_options).
   std::string rollouts = "auto";
@@ -92,7 +92,7 @@ void add_batch_options(CLI::App& command, BatchOptions& options);
 // --rollouts, for the commands that report the variance-reduced mean (evaluate, compare).
 void add_rollout_options(CLI::App& command, BatchOptions& options);
 // --checkpoint and --db, for the commands that resume and record their runs through
-// cli/batch_recorder.hpp.
+// run/batch_runner.hpp.
 void add_recording_options(CLI::App& command, BatchOptions& options);
 
 // Runs options.rollout_count(scenario) rollouts of `policy` with the batch's seed and

@@ -1,4 +1,4 @@
-// `olfsearch reproduce`: every experiment of the paper (eval/reproduction.hpp), its data as
+// `olfsearch reproduce`: every experiment of the paper (reproduce/reproduction.hpp), its data as
 // soon as each is done, the figures drawn by docs/plots/olfsearch_plots.py, and report.md.
 #include <fcntl.h>
 #include <spawn.h>

@@ -1,5 +1,5 @@
 // `olfsearch tune`: NLopt searches a policy's declared parameters for the least search
-// time under a miss-rate cap (eval/tuner.hpp); a row per evaluation on stdout as it goes,
+// time under a miss-rate cap (tune/tuner.hpp); a row per evaluation on stdout as it goes,
 // a summary with the fresh re-evaluation, the whole trace as JSON and CSV on request.
 // An infeasible cap is a result (exit status 0, "feasible": false); a search stopped by a
 // failing evaluation writes what it has, then fails with that message (status 2).

@@ -19,8 +19,10 @@ install(TARGETS ${OLFSEARCH_INSTALL_TARGETS} EXPORT olfsearchTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/olfsearch)
 foreach(module plume inference policies eval stats run tune reproduce)
+  # Kernels and hashes are not API: no installed header includes them.
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/olfsearch/${module}
-          FILES_MATCHING PATTERN "*.hpp")
+          FILES_MATCHING PATTERN "*.hpp"
+          PATTERN "entropy_kernel.hpp" EXCLUDE PATTERN "fnv1a.hpp" EXCLUDE)
 endforeach()
 install(TARGETS olfsearch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # `olfsearch reproduce` looks for the plotting script in PREFIX/share/olfsearch/plots.

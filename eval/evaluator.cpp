@@ -1,28 +1,17 @@
 #include "eval/evaluator.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <exception>
 #include <mutex>
 #include <numeric>
 #include <stdexcept>
 #include <string>
-#include <thread>
 
 #include "eval/episode.hpp"
-#include "eval/progress.hpp"
+#include "eval/worker_pool.hpp"
 #include "policies/registry.hpp"
 
 namespace olfsearch::eval {
-
-namespace {
-
-// How often the progress line is rewritten.
-constexpr std::chrono::milliseconds kProgressInterval{250};
-
-}  // namespace
 
 Evaluator::Evaluator(Scenario scenario, const policies::Policy& policy, EvaluatorOptions options)
     : scenario_(std::move(scenario)), policy_(policy.clone()), options_(std::move(options)) {
@@ -40,12 +29,7 @@ Evaluator::Evaluator(Scenario scenario, const policies::Policy& policy, Evaluato
   policy_->clone()->reset({scenario_.world.get(), start.searcher, start.contact, 0});
 }
 
-unsigned Evaluator::threads_for(std::uint64_t episodes) const {
-  unsigned threads = options_.threads != 0 ? options_.threads : std::thread::hardware_concurrency();
-  threads = std::max(threads, 1U);
-  if (episodes < threads) threads = static_cast<unsigned>(std::max<std::uint64_t>(episodes, 1));
-  return threads;
-}
+unsigned Evaluator::threads_for(std::uint64_t episodes) const { return worker_threads(options_.threads, episodes); }
 
 RunConfig Evaluator::run_config(std::uint64_t episodes) const {
   return {policies::to_spec(*policy_), scenario_.to_json(), options_.seed, episodes};
@@ -70,59 +54,16 @@ std::vector<EpisodeRecord> Evaluator::run(std::span<const std::uint64_t> indices
   std::vector<EpisodeRecord> records(order.size());
   if (order.empty()) return records;
 
-  const unsigned thread_count = threads_for(order.size());
-  std::vector<std::unique_ptr<policies::Policy>> clones;
-  for (unsigned t = 0; t < thread_count; ++t) clones.push_back(policy_->clone());
-
-  std::atomic<std::size_t> next{0};
-  std::atomic<std::size_t> done{0};
-  std::atomic<bool> stop{false};
-  std::mutex mutex;  // guards the sink, `failure` and the wake-up of the progress line
-  std::condition_variable finished;
-  std::exception_ptr failure;
-
-  const auto work = [&](policies::Policy& policy) {
-    try {
-      while (!stop.load(std::memory_order_relaxed)) {
-        const std::size_t i = next.fetch_add(1, std::memory_order_relaxed);
-        if (i >= order.size()) break;
-        records[i] = run_episode(scenario_, policy, options_.seed, order[i]);
-        if (sink) {
-          const std::lock_guard lock(mutex);
-          sink(records[i]);
-        }
-        if (done.fetch_add(1, std::memory_order_acq_rel) + 1 == order.size()) {
-          const std::lock_guard lock(mutex);
-          finished.notify_all();
-        }
-      }
-    } catch (...) {
-      const std::lock_guard lock(mutex);
-      if (!failure) failure = std::current_exception();
-      stop = true;
-      finished.notify_all();
+  std::mutex sink_mutex;  // the sink is never called concurrently
+  const auto work = [&](std::size_t i, policies::Policy& policy) {
+    records[i] = run_episode(scenario_, policy, options_.seed, order[i]);
+    if (sink) {
+      const std::lock_guard lock(sink_mutex);
+      sink(records[i]);
     }
   };
-
-  if (thread_count == 1 && options_.progress == nullptr) {
-    work(*clones.front());
-  } else {
-    std::vector<std::jthread> pool;
-    for (unsigned t = 0; t < thread_count; ++t) pool.emplace_back(work, std::ref(*clones[t]));
-    if (options_.progress != nullptr) {
-      ProgressLine line(*options_.progress, order.size(), options_.progress_label);
-      std::unique_lock lock(mutex);
-      while (!finished.wait_for(lock, kProgressInterval, [&] { return stop || done == order.size(); })) {
-        lock.unlock();
-        line.update(done);
-        lock.lock();
-      }
-      lock.unlock();
-      line.finish(done);
-    }
-    pool.clear();  // joins
-  }
-  if (failure) std::rethrow_exception(failure);
+  run_on_workers(order.size(), *policy_, work,
+                 {.threads = options_.threads, .progress = options_.progress, .progress_label = options_.progress_label});
   return records;
 }
 

@@ -68,7 +68,7 @@ struct Evaluation {
   std::vector<EpisodeRecord> records;
   double wall_seconds = 0.0;
   unsigned threads = 1;  // over all ranks
-  unsigned ranks = 1;    // processes of the MPI job that ran it (eval/distributed.hpp)
+  unsigned ranks = 1;    // processes of the MPI job that ran it (run/distributed.hpp)
 };
 
 // Runs episodes 0 .. episodes - 1. Throws std::invalid_argument for episodes = 0 and as

@@ -4,7 +4,7 @@
 // (inference::isotropic_prior: uniform over the grid but the searcher's cell, times the
 // likelihood of the first hit). That prior is the law the world draws the source from,
 // so the posterior is the exact Bayesian posterior of the episode's source, which the
-// variance-reduced estimator of eval/survival_estimator.hpp relies on.
+// variance-reduced estimator of stats/survival_estimator.hpp relies on.
 //
 // The searcher starts at the grid's centre; there is no start to choose.
 

@@ -35,7 +35,7 @@ class BeliefFactory {
   // True when the world draws its source from this very prior and its observations from
   // this likelihood, so that the posterior is the exact Bayesian posterior of the
   // episode's source (the isotropic benchmark); the variance-reduced estimator of
-  // eval/survival_estimator.hpp is an estimate only then. The lattice's prior is a
+  // stats/survival_estimator.hpp is an estimate only then. The lattice's prior is a
   // modelling choice (its source is fixed at the origin): false.
   virtual bool exact() const { return false; }
 };

@@ -3,7 +3,7 @@
 // outcome of the observation made there, for planners that weigh distance against
 // information (space-aware infotaxis). With pi the posterior and L_k the likelihood of
 // outcome k, the posterior after outcome k is pi L_k / A_k over the sources other than r'
-// (A_k = sum_s pi L_k, as in policies/move_evaluation.hpp), so its mean distance is
+// (A_k = sum_s pi L_k, as in inference/move_evaluation.hpp), so its mean distance is
 //
 //   D_k = sum_s pi(s) L_k(s - r') |s - r'|_1 / A_k;
 //

@@ -9,7 +9,7 @@
 // J = 0. J is a proxy of log2 of the remaining search time: D steps to walk, and
 // 2^(H - 1) - 1/2 the mean number of cells to visit when the source is equally likely in
 // any of 2^H of them. H comes from the same tables as infotaxis (look_at() of
-// policies/move_evaluation.hpp), D from mean_distance_after() (policies/distance_look.hpp).
+// inference/move_evaluation.hpp), D from mean_distance_after() (inference/distance_look.hpp).
 //
 // Ties: the first move in World::moves() order among those within kScoreTieTolerance of
 // the best. It refuses the lattice plume, where the searcher can never return downwind and

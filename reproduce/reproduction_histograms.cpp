@@ -1,4 +1,4 @@
-// Fig. 4 of the reproduction (eval/reproduction.hpp): search-time histograms with the
+// Fig. 4 of the reproduction (reproduce/reproduction.hpp): search-time histograms with the
 // fitted law, and the passive search's heavy tail.
 #include <algorithm>
 #include <chrono>
@@ -186,7 +186,7 @@ ExperimentResult histogram_figure(const HistogramFigureOptions& options, const E
                     std::to_string(options.max_steps) +
                     ". Histograms have log-spaced bins, 10 per decade; the fits are maximum-likelihood fits of the "
                     "normalised Eq. 3 to the found episodes, a time of n steps read as T in [n, n + 1) "
-                    "(eval/fit_pdf.hpp). The chi-square test's p-value errs on the side of rejecting (dof = bins - 3).");
+                    "(stats/fit_pdf.hpp). The chi-square test's p-value errs on the side of rejecting (dof = bins - 3).");
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return r;
 }

@@ -1,4 +1,4 @@
-// Figs. 1 and 2 of the reproduction (eval/reproduction.hpp): the plume and the cone.
+// Figs. 1 and 2 of the reproduction (reproduce/reproduction.hpp): the plume and the cone.
 #include <algorithm>
 #include <chrono>
 #include <cmath>

@@ -1,4 +1,4 @@
-// report.md and reproduction.json of a reproduction run (eval/reproduction.hpp).
+// report.md and reproduction.json of a reproduction run (reproduce/reproduction.hpp).
 #include <filesystem>
 #include <string>
 

@@ -8,9 +8,9 @@
 //   median  with the order-statistic 95% interval; se = interval width / (2 * 1.96);
 //   mean    with se = std / sqrt(found) (unreliable where the law's tail is heavy: the
 //           paper's passive rho(t) ~ t^-3 has a finite mean but no variance);
-//   t_s     the maximum-likelihood fit of the paper's law (eval/fit_pdf.hpp), whose t_s
+//   t_s     the maximum-likelihood fit of the paper's law (stats/fit_pdf.hpp), whose t_s
 //           is that law's median; NaN where the sample does not determine it.
-// Each is fitted with a power law value = A y0^k (eval/fit_power_law.hpp), weighted by
+// Each is fitted with a power law value = A y0^k (stats/fit_power_law.hpp), weighted by
 // those standard errors. The headline fit is the median's: it needs no model of the law
 // and no finite variance, and under the paper's law it estimates t_s itself.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// What every experiment of the reproduction (eval/reproduction.hpp) shares: the run-wide
+// What every experiment of the reproduction (reproduce/reproduction.hpp) shares: the run-wide
 // settings, the paper's claims set beside our measurements, and files written so that a
 // killed run never leaves half of one (each is written to a temporary name and renamed).
 

@@ -1,4 +1,4 @@
-// pruned's trade-off (eval/reproduction.hpp): misses against speed over p_c.
+// pruned's trade-off (reproduce/reproduction.hpp): misses against speed over p_c.
 #include <chrono>
 #include <cmath>
 #include <stdexcept>

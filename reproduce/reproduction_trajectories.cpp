@@ -1,4 +1,4 @@
-// Fig. 3 of the reproduction (eval/reproduction.hpp): typical trajectories, and the upwind
+// Fig. 3 of the reproduction (reproduce/reproduction.hpp): typical trajectories, and the upwind
 // progress after a contact.
 #include <algorithm>
 #include <chrono>

@@ -1,4 +1,4 @@
-// The start's crosswind offset (eval/reproduction.hpp): cone's independence of x0 against
+// The start's crosswind offset (reproduce/reproduction.hpp): cone's independence of x0 against
 // passive's growth as exp(x0^2 / (4 D y0)).
 #include <chrono>
 #include <cmath>
@@ -129,7 +129,7 @@ ExperimentResult x0_figure(const X0FigureOptions& options, const ExperimentConte
   r.files = {csv.commit(), write_json_file(context.out, "x0_dependence.json", {{"runs", json}, {"fits", fits}})};
   r.notes.push_back(std::to_string(options.episodes) + " episodes per policy and offset, run seed " +
                     std::to_string(context.seed) + ", step limit " + std::to_string(options.max_steps) +
-                    ". Fits: weighted least squares of log(statistic) against x0^2/(4 D y0) (eval/fit_power_law.hpp); "
+                    ". Fits: weighted least squares of log(statistic) against x0^2/(4 D y0) (stats/fit_power_law.hpp); "
                     "the errors are widened by sqrt(reduced chi-square) when the points scatter more than their "
                     "standard errors say.");
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

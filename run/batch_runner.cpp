@@ -41,7 +41,8 @@ BatchRunner::BatchRunner(BatchRequest request) : request_(std::move(request)) {
   if (!is_output_process()) return;
   if (!request_.checkpoint.empty()) {
     try {
-      checkpoint_ = std::make_unique<Checkpoint>(request_.checkpoint, request_.job);
+      checkpoint_ = std::make_unique<Checkpoint>(request_.checkpoint,
+                                                 CheckpointJob(request_.job.get<nlohmann::json::object_t>()));
     } catch (const CheckpointError& e) {
       throw BatchError(BatchError::Source::checkpoint, e.what());
     }

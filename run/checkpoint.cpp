@@ -149,19 +149,19 @@ std::string first_difference(const std::string& what, const nlohmann::json& stor
   return what + path + " is " + then + " in the checkpoint, " + now + " now";
 }
 
-nlohmann::json job_of(const std::vector<eval::RunConfig>& runs) { return {{"runs", runs}}; }
+nlohmann::json::object_t job_of(const std::vector<eval::RunConfig>& runs) { return {{"runs", runs}}; }
 
 }  // namespace
 
 Checkpoint::Checkpoint(std::filesystem::path path, const std::vector<eval::RunConfig>& runs, CheckpointOptions options)
-    : Checkpoint(std::move(path), job_of(runs), options) {
+    : Checkpoint(std::move(path), CheckpointJob(job_of(runs)), options) {
   if (runs.empty()) throw std::invalid_argument("a checkpoint needs at least one run");
   for (const eval::RunConfig& run : runs) begin_run(run);
   begun_ = 0;
 }
 
-Checkpoint::Checkpoint(std::filesystem::path path, nlohmann::json job, CheckpointOptions options)
-    : path_(std::move(path)), job_(std::move(job)), options_(options) {
+Checkpoint::Checkpoint(std::filesystem::path path, CheckpointJob job, CheckpointOptions options)
+    : path_(std::move(path)), job_(std::move(job.config)), options_(options) {
   fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd_ < 0) throw CheckpointError(system_error("cannot open the checkpoint " + quoted(path_)));
   try {

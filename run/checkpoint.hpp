@@ -63,6 +63,13 @@ struct CheckpointError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// What identifies a command's work: the header's JOB, a JSON object. (An object, and a
+// constructor of its own, so that a braced list of runs never reads as a job.)
+struct CheckpointJob {
+  explicit CheckpointJob(nlohmann::json::object_t job) : config(std::move(job)) {}
+  nlohmann::json config;
+};
+
 struct CheckpointOptions {
   std::chrono::milliseconds sync_interval{1000};
 };
@@ -71,7 +78,7 @@ class Checkpoint {
  public:
   // Opens `path` for the command's `job`, creating it when it does not exist or is empty,
   // and reads what it holds. Throws CheckpointError.
-  Checkpoint(std::filesystem::path path, nlohmann::json job, CheckpointOptions options = {});
+  Checkpoint(std::filesystem::path path, CheckpointJob job, CheckpointOptions options = {});
   // The same for a command whose runs are known in advance: declares each of them.
   Checkpoint(std::filesystem::path path, const std::vector<eval::RunConfig>& runs, CheckpointOptions options = {});
   ~Checkpoint();  // syncs and unlocks

@@ -1,5 +1,5 @@
 #pragma once
-// Maximum-likelihood fit of the paper's search-time law (eval/fit_search_time_law.hpp, the
+// Maximum-likelihood fit of the paper's search-time law (stats/fit_search_time_law.hpp, the
 // normalised Eq. 3) to measured search times, with standard errors and a goodness of fit.
 //
 // Search times are whole steps. TimeModel::interval (the default) reads a time of n steps

@@ -25,7 +25,7 @@ namespace olfsearch::stats {
 struct Report {
   eval::Evaluation evaluation;
   Summary summary;  // at 95% confidence
-  // The variance-reduced mean and miss probability (eval/survival_estimator.hpp), from
+  // The variance-reduced mean and miss probability (stats/survival_estimator.hpp), from
   // rollouts of the same policy and seed, when the caller ran them; at 95% confidence.
   std::optional<RolloutSummary> rollouts;
 };

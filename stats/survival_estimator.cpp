@@ -12,6 +12,7 @@
 #include <boost/math/distributions/normal.hpp>
 
 #include "eval/episode.hpp"
+#include "eval/worker_pool.hpp"
 #include "inference/posterior.hpp"
 #include "plume/random.hpp"
 
@@ -172,24 +173,11 @@ std::vector<Rollout> run_rollouts(const eval::Scenario& scenario, const policies
     throw std::invalid_argument("rollouts keep the posterior, which world '" + scenario.world->name() +
                                 "' does not offer");
   }
-  unsigned threads = options.threads != 0 ? options.threads : std::thread::hardware_concurrency();
-  threads = static_cast<unsigned>(std::clamp<std::uint64_t>(threads, 1, count));
-
   std::vector<Rollout> out(count);
-  std::atomic<std::uint64_t> next{0};
-  const auto work = [&](policies::Policy& p) {
-    for (std::uint64_t i = next++; i < count; i = next++) {
-      out[i] = run_rollout(scenario, p, options.seed, i, options.tolerance);
-    }
-  };
-  std::vector<std::unique_ptr<policies::Policy>> clones;
-  for (unsigned t = 0; t < threads; ++t) clones.push_back(policy.clone());
-  if (threads == 1) {
-    work(*clones.front());
-  } else {
-    std::vector<std::jthread> pool;
-    for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work, std::ref(*clones[t]));
-  }
+  eval::run_on_workers(
+      count, policy,
+      [&](std::size_t i, policies::Policy& p) { out[i] = run_rollout(scenario, p, options.seed, i, options.tolerance); },
+      {.threads = options.threads});
   return out;
 }
 

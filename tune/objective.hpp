@@ -5,7 +5,7 @@
 // The statistic is taken over FOUND episodes only, exactly as `olfsearch evaluate` reports
 // search_time, so the number the tuner prints for a point is the number `evaluate` prints
 // for the same spec, seed and episodes. Misses are not folded into it; the miss-rate cap
-// handles them (eval/tuner.hpp). Where no episode found the source the statistic is
+// handles them (tune/tuner.hpp). Where no episode found the source the statistic is
 // undefined, and the tuner uses max_steps instead: no found time can exceed it, so such a
 // point ranks behind every point that found something.
 //

@@ -15,7 +15,7 @@
 // search stopped on one), feasible, evaluations, best {evaluation, params, policy_spec,
 // in_search {...}, fresh {...}} where each estimate is {seed, episodes, found, objective,
 // objective_ci95, miss_rate, miss_rate_ci95, feasible}, in_search_report and
-// fresh_report (eval/report.hpp's object of those runs), trace [{evaluation, params,
+// fresh_report (stats/report.hpp's object of those runs), trace [{evaluation, params,
 // objective, objective_ci95, miss_rate, miss_rate_ci95, found, feasible, penalised,
 // nlopt_value, wall_seconds}], and wall_seconds. Undefined numbers are null.
 

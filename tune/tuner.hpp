@@ -1,7 +1,7 @@
 #pragma once
 // The tuner, the "solver" role (DESIGN §4-5): NLopt's derivative-free local algorithms
 // search any subset of a policy's declared parameters, within their declared bounds, for
-// the least search-time statistic (eval/objective.hpp) under a cap on the miss rate.
+// the least search-time statistic (tune/objective.hpp) under a cap on the miss rate.
 //
 // Common random numbers. Every evaluation runs the same episodes 0 .. episodes - 1 of the
 // same run seed, so two points differ only by their parameters, never by the luck of their
@@ -12,7 +12,7 @@
 //
 // The cap. COBYLA, the only one of these algorithms that takes constraints, gets it as an
 // NLopt inequality constraint, miss - max_miss <= 0, and minimises the plain
-// statistic; the others minimise the penalised statistic of eval/objective.hpp (Deb's
+// statistic; the others minimise the penalised statistic of tune/objective.hpp (Deb's
 // feasibility rule). Either way the reported best is chosen from the trace by that rule:
 // the feasible point (miss rate <= max_miss) with the least statistic; when no point is
 // feasible, the one with the least miss rate, and the result says `feasible = false`.

@@ -53,7 +53,7 @@ TEST(RecordingErrors, ACheckpointOfAnotherConfigurationIsOneLineAndStatus2) {
   const std::string checkpoint = (dir / "run.ckpt").string();
   ASSERT_EQ(run(evaluate({"--checkpoint", checkpoint, "--seed", "1"}), dir).status, 0);
   expect_usage_error(run(evaluate({"--checkpoint", checkpoint, "--seed", "2"}), dir),
-                     "was made by a different configuration (runs/0/seed is 1 in the checkpoint, 2 now)");
+                     "was made by a different configuration (job/runs/0/seed is 1 in the checkpoint, 2 now)");
   // The thread count is no part of the configuration: the same run resumes with any.
   std::vector<std::string> two_threads = evaluate({"--checkpoint", checkpoint, "--seed", "1"});
   two_threads[9] = "2";  // the value of --threads

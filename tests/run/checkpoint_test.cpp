@@ -78,7 +78,7 @@ TEST_F(CheckpointTest, ANewCheckpointHoldsItsHeaderAndDeclaresItsRuns) {
 // A command whose runs are not known in advance (tune) declares each as it begins; the
 // same sequence resumes, another one is refused at the first run that differs.
 TEST_F(CheckpointTest, RunsDeclaredAsTheyBeginResumeInTheSameOrder) {
-  const nlohmann::json job = {{"command", "tune"}, {"points", 3}};
+  const CheckpointJob job({{"command", "tune"}, {"points", 3}});
   {
     Checkpoint checkpoint(path_, job);
     EXPECT_EQ(checkpoint.begin_run(run(5)), 0U);
@@ -111,9 +111,9 @@ TEST_F(CheckpointTest, RunsDeclaredAsTheyBeginResumeInTheSameOrder) {
 }
 
 TEST_F(CheckpointTest, AnotherJobIsRefusedNamingTheDifference) {
-  { const Checkpoint checkpoint(path_, nlohmann::json{{"seed", 1}}); }
+  { const Checkpoint checkpoint(path_, CheckpointJob({{"seed", 1}})); }
   try {
-    const Checkpoint checkpoint(path_, nlohmann::json{{"seed", 2}});
+    const Checkpoint checkpoint(path_, CheckpointJob({{"seed", 2}}));
     FAIL() << "a checkpoint of another job was accepted";
   } catch (const CheckpointError& e) {
     EXPECT_NE(std::string(e.what()).find("job/seed is 1 in the checkpoint, 2 now"), std::string::npos) << e.what();

@@ -36,7 +36,7 @@ TEST(RecordsCsv, RefusesAFileThatIsNotARecordsFile) {
   EXPECT_THROW(read_records_csv(empty), std::invalid_argument);
 }
 
-TEST(eval::EpisodeStatus, NamesRoundTrip) {
+TEST(EpisodeStatus, NamesRoundTrip) {
   for (const eval::EpisodeStatus s : {eval::EpisodeStatus::found, eval::EpisodeStatus::step_limit, eval::EpisodeStatus::stranded,
                                 eval::EpisodeStatus::gave_up, eval::EpisodeStatus::error}) {
     EXPECT_EQ(eval::parse_status(to_string(s)), s);

@@ -1,0 +1,85 @@
+#include "eval/worker_pool.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "eval/progress.hpp"
+
+namespace olfsearch::eval {
+
+namespace {
+
+// How often the progress line is rewritten.
+constexpr std::chrono::milliseconds kProgressInterval{250};
+
+}  // namespace
+
+unsigned worker_threads(unsigned requested, std::uint64_t items) {
+  unsigned threads = requested != 0 ? requested : std::thread::hardware_concurrency();
+  threads = std::max(threads, 1U);
+  if (items < threads) threads = static_cast<unsigned>(std::max<std::uint64_t>(items, 1));
+  return threads;
+}
+
+void run_on_workers(std::size_t count, const policies::Policy& policy,
+                    const std::function<void(std::size_t, policies::Policy&)>& work, const PoolOptions& options) {
+  if (count == 0) return;
+  const unsigned thread_count = worker_threads(options.threads, count);
+  std::vector<std::unique_ptr<policies::Policy>> clones;
+  for (unsigned t = 0; t < thread_count; ++t) clones.push_back(policy.clone());
+
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> done{0};
+  std::atomic<bool> stop{false};
+  std::mutex mutex;  // guards `failure` and the wake-up of the progress line
+  std::condition_variable finished;
+  std::exception_ptr failure;
+
+  const auto worker = [&](policies::Policy& clone) {
+    try {
+      while (!stop.load(std::memory_order_relaxed)) {
+        const std::size_t i = next.fetch_add(1, std::memory_order_relaxed);
+        if (i >= count) break;
+        work(i, clone);
+        if (done.fetch_add(1, std::memory_order_acq_rel) + 1 == count) {
+          const std::lock_guard lock(mutex);
+          finished.notify_all();
+        }
+      }
+    } catch (...) {
+      const std::lock_guard lock(mutex);
+      if (!failure) failure = std::current_exception();
+      stop = true;
+      finished.notify_all();
+    }
+  };
+
+  if (thread_count == 1 && options.progress == nullptr) {
+    worker(*clones.front());
+  } else {
+    std::vector<std::jthread> pool;
+    for (unsigned t = 0; t < thread_count; ++t) pool.emplace_back(worker, std::ref(*clones[t]));
+    if (options.progress != nullptr) {
+      ProgressLine line(*options.progress, count, options.progress_label);
+      std::unique_lock lock(mutex);
+      while (!finished.wait_for(lock, kProgressInterval, [&] { return stop || done == count; })) {
+        lock.unlock();
+        line.update(done);
+        lock.lock();
+      }
+      lock.unlock();
+      line.finish(done);
+    }
+    pool.clear();  // joins
+  }
+  if (failure) std::rethrow_exception(failure);
+}
+
+}  // namespace olfsearch::eval
