@@ -30,6 +30,7 @@ olfsearch_module(eval
     reproduction_tradeoff.cpp
     reproduction_report.cpp
     reproduction.cpp
+    atomic_file.cpp
   DEPENDS
     olfsearch::policies NLopt::nlopt nlohmann_json::nlohmann_json Threads::Threads)
 

@@ -4,10 +4,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <stdexcept>
 #include <system_error>
 
+#include "eval/atomic_file.hpp"
 #include "eval/distributed.hpp"
 #include "eval/statistics.hpp"
 #include "policies/registry.hpp"
@@ -58,17 +58,9 @@ std::string OutputFile::commit() {
   if (!is_output_process()) return name_;
   std::error_code ignored;
   std::filesystem::create_directories(directory_, ignored);
-  const std::filesystem::path target = directory_ / name_;
-  const std::filesystem::path temporary = directory_ / (name_ + ".tmp");
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    out << text_.str();
-    out.close();
-    if (!out) throw std::runtime_error("cannot write '" + temporary.string() + "'");
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, target, error);
-  if (error) throw std::runtime_error("cannot rename '" + temporary.string() + "': " + error.message());
+  AtomicFile out(directory_ / name_);
+  out << text_.str();
+  out.commit();
   return name_;
 }
 

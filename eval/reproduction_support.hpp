@@ -56,9 +56,10 @@ struct ExperimentContext {
   void say(const std::string& line) const;
 };
 
-// A file of the output directory, written whole or not at all: the text goes to NAME.tmp,
-// which commit() renames to NAME. Only the output process (rank 0) writes; elsewhere the
-// text is dropped. Throws std::runtime_error naming the file when it cannot be written.
+// A file of the output directory, written whole or not at all through eval/atomic_file.hpp
+// (a temporary beside NAME, renamed to NAME once synced). Only the output process (rank 0)
+// writes; elsewhere the text is dropped. Throws OutputFileError (a std::runtime_error)
+// naming the file when it cannot be written.
 class OutputFile {
  public:
   OutputFile(const std::filesystem::path& directory, std::string name);

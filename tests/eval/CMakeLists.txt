@@ -6,6 +6,7 @@ olfsearch_test(eval_survival_estimator_test SOURCES survival_estimator_test.cpp
                DEPENDS olfsearch::eval olfsearch_test_support)
 olfsearch_test(eval_checkpoint_test SOURCES checkpoint_test.cpp DEPENDS olfsearch::eval)
 olfsearch_test(eval_results_store_test SOURCES results_store_test.cpp DEPENDS olfsearch::eval SQLite::SQLite3)
+olfsearch_test(eval_atomic_file_test SOURCES atomic_file_test.cpp DEPENDS olfsearch::eval)
 olfsearch_test(eval_distributed_test SOURCES distributed_test.cpp DEPENDS olfsearch::eval)
 olfsearch_test(eval_reproduction_test SOURCES reproduction_test.cpp DEPENDS olfsearch::eval olfsearch_test_support)
 # A tiny reproduction drawn by docs/plots/olfsearch_plots.py: the files match the script's formats.
