@@ -30,6 +30,7 @@ void run_compare(const CompareOptions& o) {
   const eval::Scenario scenario = o.scenario.scenario();
   const std::uint64_t episodes = o.batch.episode_count();
   o.batch.evaluator_options("");  // validates seed and threads
+  refuse_shared_paths(o.batch);
   const auto json = open_output(o.batch.json, "--json");
   const auto csv = open_output(o.batch.csv, "--csv");
   std::vector<eval::RunConfig> runs;

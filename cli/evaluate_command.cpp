@@ -25,6 +25,7 @@ void run_evaluate(const EvaluateOptions& o) {
   const eval::Scenario scenario = o.scenario.scenario();
   const std::uint64_t episodes = o.batch.episode_count();
   const eval::EvaluatorOptions options = o.batch.evaluator_options(policy->name());
+  refuse_shared_paths(o.batch);
   const auto json = open_output(o.batch.json, "--json");
   const auto csv = open_output(o.batch.csv, "--csv");
   BatchRecorder recorder(o.batch, "evaluate", {planned_run(scenario, *policy, episodes, options.seed)});

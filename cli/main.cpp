@@ -1,10 +1,13 @@
 // olfsearch: the command line (DESIGN §5). Errors are caught here, once.
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <iostream>
 #include <string>
 
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "eval/distributed.hpp"
 
 namespace {
@@ -55,6 +58,11 @@ int main(int argc, char** argv) {
     write_error_line(who + ": error: " + e.what());
     // The other ranks may be waiting for this one: end the whole job.
     mpi.abort(2);
+    return 2;
+  }
+  // A full disk or a closed pipe behind stdout is a failed run, not a quiet success.
+  if (mpi.rank() == 0 && !olfsearch::cli::flush_standard_output()) {
+    write_error_line(std::string("olfsearch: error: writing the standard output failed: ") + std::strerror(errno));
     return 2;
   }
   return 0;

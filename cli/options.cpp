@@ -3,7 +3,9 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <iostream>
 #include <limits>
 
 #include <unistd.h>
@@ -208,20 +210,49 @@ void add_recording_options(CLI::App& command, BatchOptions& options) {
   command.add_option("--db", options.db, "Record the experiment in the SQLite results store FILE");
 }
 
-std::unique_ptr<std::ofstream> open_output(const std::string& path, const std::string& option) {
+std::unique_ptr<eval::AtomicFile> open_output(const std::string& path, const std::string& option) {
   if (path.empty() || !eval::is_output_process()) return nullptr;
-  errno = 0;
-  auto out = std::make_unique<std::ofstream>(path);
-  if (!*out) {
-    const std::string reason = errno != 0 ? std::strerror(errno) : "cannot open it";
-    throw UsageError(option + ": cannot write '" + path + "': " + reason);
+  try {
+    return std::make_unique<eval::AtomicFile>(path);
+  } catch (const eval::OutputFileError& e) {
+    throw UsageError(option + ": " + e.what());
   }
-  return out;
 }
 
-void close_output(std::ofstream& out, const std::string& path) {
-  out.close();
-  if (!out) throw UsageError("writing '" + path + "' failed");
+void close_output(eval::AtomicFile& out, const std::string& /*path: the error names it*/) {
+  try {
+    out.commit();
+  } catch (const eval::OutputFileError& e) {
+    throw UsageError(e.what());
+  }
+}
+
+bool flush_standard_output() {
+  errno = 0;
+  std::cout.flush();
+  const bool flushed = std::fflush(stdout) == 0;
+  const bool ok = flushed && std::cout.good() && std::ferror(stdout) == 0;
+  if (!ok && errno == 0) errno = EIO;
+  return ok;
+}
+
+void refuse_shared_paths(const std::vector<NamedPath>& paths) {
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    for (std::size_t j = i + 1; j < paths.size(); ++j) {
+      if (paths[i].path.empty() || paths[j].path.empty()) continue;
+      if (eval::same_file(paths[i].path, paths[j].path)) {
+        throw UsageError(paths[i].option + " and " + paths[j].option + " name the same file ('" + paths[i].path +
+                         "', '" + paths[j].path + "'): give each its own");
+      }
+    }
+  }
+}
+
+void refuse_shared_paths(const BatchOptions& options, std::vector<NamedPath> extra) {
+  std::vector<NamedPath> paths = {
+      {"--json", options.json}, {"--csv", options.csv}, {"--checkpoint", options.checkpoint}, {"--db", options.db}};
+  paths.insert(paths.end(), extra.begin(), extra.end());
+  refuse_shared_paths(paths);
 }
 
 }  // namespace olfsearch::cli

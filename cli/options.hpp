@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "eval/atomic_file.hpp"
 #include "eval/evaluator.hpp"
 #include "eval/isotropic_scenario.hpp"
 #include "eval/report.hpp"
@@ -101,11 +102,29 @@ void add_recording_options(CLI::App& command, BatchOptions& options);
 void add_rollouts(eval::Report& report, const eval::Scenario& scenario, const policies::Policy& policy,
                   const BatchOptions& options);
 
-// An output file, opened before any work so that an unwritable path fails at once.
-// Returns null for an empty path, and on the ranks of an MPI job other than 0 (only
-// rank 0 writes output); throws UsageError naming the option and the reason.
-std::unique_ptr<std::ofstream> open_output(const std::string& path, const std::string& option);
-// Flushes and closes `out`; throws UsageError when the writes failed (e.g. a full disk).
-void close_output(std::ofstream& out, const std::string& path);
+// An output file, opened before any work so that an unwritable path fails at once, and
+// written atomically (eval/atomic_file.hpp): the old file stays as it was until
+// close_output() puts the complete new one in place. Returns null for an empty path, and
+// on the ranks of an MPI job other than 0 (only rank 0 writes output); throws UsageError
+// naming the option and the reason.
+std::unique_ptr<eval::AtomicFile> open_output(const std::string& path, const std::string& option);
+// Flushes, syncs and renames `out` into place; throws UsageError when that fails (e.g. a
+// full disk), the old file then untouched.
+void close_output(eval::AtomicFile& out, const std::string& path);
+
+// Flushes std::cout and the C stdout beneath it; false (errno set) when any write to the
+// standard output failed, then or before.
+bool flush_standard_output();
+
+// A file a command reads or writes, named by the option that gives it.
+struct NamedPath {
+  std::string option;
+  std::string path;  // empty: not given
+};
+// Refuses (UsageError) two of `paths` that name the same file (eval::same_file), so that
+// no output overwrites another output or an input of the same command.
+void refuse_shared_paths(const std::vector<NamedPath>& paths);
+// The same for a batch's --json, --csv, --checkpoint and --db, and `extra` files.
+void refuse_shared_paths(const BatchOptions& options, std::vector<NamedPath> extra = {});
 
 }  // namespace olfsearch::cli

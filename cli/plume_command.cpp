@@ -1,8 +1,9 @@
 // olfsearch plume: a snapshot of the brute-force plume (the paper's Fig. 1) and, as a
 // check anyone can read, its profile at one row against the exact law and Eq. 1.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
+#include <cstdio>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -34,13 +35,67 @@ struct PlumeOptions {
   std::string stall = "0";
 };
 
-void write_snapshot(const plume::BruteForcePlume& plume, std::ofstream& out,
+// Patch moves a run may make: a few minutes of one core (a move is a few random draws).
+constexpr double kMaxPatchMoves = 2e10;
+// Batches of the batch-means standard error with stalls: counts of nearby steps are
+// correlated (a stalled patch stays in the row), the means of long batches are not.
+constexpr int kBatches = 32;
+// A batch must span this many mean stall lengths 1 / (1 - p_stall) for its mean to be
+// nearly independent of the next one's.
+constexpr double kStallLengthsPerBatch = 20.0;
+
+void write_snapshot(const plume::BruteForcePlume& plume, eval::AtomicFile& out,
                     const std::string& path) {
   out << "x,y,dx\n";
   for (const plume::Patch& p : plume.patches()) {
     out << p.site.x << ',' << p.site.y << ',' << p.last_step.x << '\n';
   }
-  if (!out) throw UsageError("writing the snapshot to '" + path + "' failed");
+  close_output(out, path);
+}
+
+std::string scientific(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2g", value);
+  return text;
+}
+
+// Refuses a run whose work no machine finishes in minutes: the stationary plume holds
+// about 1 / (1 - p_stall) patches per row, each moved at every step, and the warm-up
+// lasts about as long as a patch takes to cross the rows, (rows + 1) / (1 - p_stall).
+// Checked in floating point before any count of steps is formed, so that p_stall a hair
+// below 1 cannot overflow one.
+void refuse_endless_run(const plume::PlumeParams& params, int rows, long steps) {
+  const double patches = (rows + 1.0) / (1.0 - params.p_stall);
+  const double moves = patches * (patches + static_cast<double>(steps));
+  if (moves > kMaxPatchMoves) {
+    throw UsageError("--stall " + scientific(params.p_stall) + " with --rows " + std::to_string(rows) +
+                     " and --steps " + std::to_string(steps) + " needs about " + scientific(moves) +
+                     " patch moves, beyond the limit of " + scientific(kMaxPatchMoves) +
+                     " (minutes of CPU): lower --stall, --rows or --steps");
+  }
+  if (params.p_stall > 0.0) {
+    const double needed = kBatches * kStallLengthsPerBatch / (1.0 - params.p_stall);
+    if (static_cast<double>(steps) < needed) {
+      throw UsageError("--stall " + scientific(params.p_stall) + " needs --steps of at least " +
+                       std::to_string(static_cast<long>(std::ceil(needed))) +
+                       " for a standard error: a stalled patch stays about 1 / (1 - p_stall) steps in a row, "
+                       "and the error comes from " + std::to_string(kBatches) + " batches each " +
+                       std::to_string(static_cast<int>(kStallLengthsPerBatch)) + " times that long");
+    }
+  }
+}
+
+// The batch-means standard error of a mean over kBatches equal batches.
+double batch_means_error(const std::vector<long>& batch_counts, double batch_steps) {
+  double mean = 0.0;
+  for (const long c : batch_counts) mean += static_cast<double>(c) / batch_steps;
+  mean /= kBatches;
+  double square = 0.0;
+  for (const long c : batch_counts) {
+    const double d = static_cast<double>(c) / batch_steps - mean;
+    square += d * d;
+  }
+  return std::sqrt(square / (kBatches - 1.0) / kBatches);
 }
 
 void run_plume(const PlumeOptions& o, std::ostream& out) {
@@ -55,28 +110,34 @@ void run_plume(const PlumeOptions& o, std::ostream& out) {
   if (params.p_stall >= 1.0)
     throw UsageError("--stall must be below 1: with 1 no patch ever leaves the source");
 
-  // Opened first, so that an unwritable path is refused before the run, not after it.
-  std::ofstream csv;
-  if (!o.csv.empty()) {
-    csv.open(o.csv);
-    if (!csv) throw UsageError("cannot write the snapshot to '" + o.csv + "'");
-  }
-
+  refuse_endless_run(params, n, steps_count);
   plume::BruteForcePlume plume(params, n, plume::Rng(seed));
+  // Opened first, so that an unwritable path is refused before the run, not after it.
+  const auto csv = open_output(o.csv, "--csv");
   plume.warm_up();
   const long warm = plume.time();
 
-  // Each step row n holds a patch released at a different time, so the T counts are
-  // independent draws of the stationary law of row n.
-  std::vector<long> counts(2 * static_cast<std::size_t>(n) + 1, 0);
+  // Without stalls, each step row n holds a patch released at a different time, so the T
+  // counts are independent draws of the stationary law of row n. With stalls a cell may
+  // hold several patches, and the same one for several steps: the profile is the mean
+  // number of patches per step, its error from batch means.
+  const bool stalls = params.p_stall > 0.0;
+  const std::size_t width = 2 * static_cast<std::size_t>(n) + 1;
+  std::vector<long> counts(width, 0);
+  std::vector<std::vector<long>> batch_counts(stalls ? width : 0, std::vector<long>(kBatches, 0));
+  const long batch_steps = steps_count / kBatches;
   for (long t = 0; t < steps_count; ++t) {
     plume.step();
+    const auto batch = static_cast<std::size_t>(std::min<long>(t / std::max(batch_steps, 1L), kBatches - 1));
     for (const plume::Patch& p : plume.patches()) {
-      if (p.site.y == n && p.site.x >= -n && p.site.x <= n)
-        ++counts[static_cast<std::size_t>(p.site.x + n)];
+      if (p.site.y == n && p.site.x >= -n && p.site.x <= n) {
+        const auto k = static_cast<std::size_t>(p.site.x + n);
+        ++counts[k];
+        if (stalls && t < batch_steps * kBatches) ++batch_counts[k][batch];
+      }
     }
   }
-  if (!o.csv.empty()) write_snapshot(plume, csv, o.csv);
+  if (csv) write_snapshot(plume, *csv, o.csv);
 
   // With stalls the row holds a random number of patches whose law has no closed form.
   const bool exact_known = params.p_stall == 0.0;
@@ -94,6 +155,11 @@ void run_plume(const PlumeOptions& o, std::ostream& out) {
       << warm << " steps; snapshot of " << plume.patches().size() << " patches"
       << (o.csv.empty() ? std::string(" (not written: use --csv FILE)") : " written to " + o.csv)
       << '\n';
+  if (stalls) {
+    out << "# with stalls a cell can hold several patches: 'empirical' is the mean number of patches per "
+           "step, its std.err from "
+        << kBatches << " batch means of " << batch_steps << " steps\n";
+  }
   out << std::setw(6) << "x" << std::setw(10) << "count" << std::setw(13) << "empirical"
       << std::setw(12) << "std.err";
   if (exact_known) out << std::setw(14) << "exact P_y(x)" << std::setw(13) << "Eq. 1";
@@ -121,8 +187,9 @@ void run_plume(const PlumeOptions& o, std::ostream& out) {
     }
     if (counts[k] == 0 && e < 1e-6) continue;  // the empty tails
     const double f = c / steps;
-    out << std::setw(6) << x << std::setw(10) << counts[k] << std::setw(13) << f << std::setw(12)
-        << std::sqrt(f * (1.0 - f) / steps);
+    const double error = stalls ? batch_means_error(batch_counts[k], static_cast<double>(batch_steps))
+                                : std::sqrt(f * (1.0 - f) / steps);
+    out << std::setw(6) << x << std::setw(10) << counts[k] << std::setw(13) << f << std::setw(12) << error;
     if (exact_known) {
       const double survival = std::pow(1.0 - params.decay, n);
       out << std::setw(14) << e << std::setw(13) << survival * plume::gaussian_eq1(params, x, n);
@@ -173,7 +240,9 @@ void add_plume_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option(
          "--stall", options->stall,
-         "Probability that a patch does not advance downwind in a step (y-velocity fluctuations)")
+         "Probability that a patch does not advance downwind in a step (y-velocity fluctuations); the profile is "
+         "then the mean number of patches per step with a batch-means error, and a run whose work grows past "
+         "2e10 patch moves (about (rows / (1 - stall))^2) is refused")
       ->capture_default_str();
   cmd->callback([options] { run_plume(*options, std::cout); });
 }

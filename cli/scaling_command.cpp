@@ -67,6 +67,7 @@ void run_scaling(const ScalingCommandOptions& o) {
     runs.push_back(planned_run(eval::scaling_scenario(options, options.y0[i]), *policy, options.episodes_at(i),
                                evaluator.seed));
   }
+  refuse_shared_paths(o.batch);
   const auto json = open_output(o.batch.json, "--json");
   const auto csv = open_output(o.batch.csv, "--csv");
   BatchRecorder recorder(o.batch, "scaling", std::move(runs));

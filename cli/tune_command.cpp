@@ -62,6 +62,7 @@ void run_tune(const TuneOptions& o) {
   const eval::Scenario scenario = o.scenario.scenario();
   eval::TunerOptions options = tuner_options(o);
   options.validate(*policy);
+  refuse_shared_paths(o.batch);
   const auto json = open_output(o.batch.json, "--json");
   const auto csv = open_output(o.batch.csv, "--csv");
 
