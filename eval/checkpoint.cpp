@@ -5,8 +5,10 @@
 #include <charconv>
 #include <cstdio>
 #include <cstring>
+#include <iterator>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -109,9 +111,17 @@ std::string first_difference(const nlohmann::json& stored, const nlohmann::json&
 Checkpoint::Checkpoint(std::filesystem::path path, std::vector<RunConfig> runs, CheckpointOptions options)
     : path_(std::move(path)), runs_(std::move(runs)), options_(options), records_(runs_.size()) {
   if (runs_.empty()) throw std::invalid_argument("a checkpoint needs at least one run");
-  fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  // Only a regular file can hold a checkpoint: a device would be read forever (/dev/zero)
+  // or swallow the records (/dev/null), a pipe would block. O_NONBLOCK keeps the open of
+  // a pipe from waiting for a writer before fstat tells what it is.
+  const std::string not_regular = "the checkpoint " + quoted(path_) + " is not a regular file";
+  struct stat st {};
+  if (::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) throw CheckpointError(not_regular);
+  fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC | O_NONBLOCK, 0644);
   if (fd_ < 0) throw CheckpointError(system_error("cannot open the checkpoint " + quoted(path_)));
   try {
+    if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) throw CheckpointError(not_regular);
+    ::fcntl(fd_, F_SETFL, ::fcntl(fd_, F_GETFL) & ~O_NONBLOCK);
     if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
       throw CheckpointError(errno == EWOULDBLOCK
                                 ? "the checkpoint " + quoted(path_) + " is in use by another olfsearch run"
@@ -173,7 +183,9 @@ void Checkpoint::load(const std::string& contents) {
                           first_difference(stored["runs"], wanted) + "); use another file, or delete it to start over");
   }
 
-  std::vector<std::vector<bool>> seen(runs_.size());
+  // The (index, line) of each record, to find a repeated episode once sorted: a table of
+  // the run's size would cost memory for episodes never run.
+  std::vector<std::vector<std::pair<std::uint64_t, long>>> lines(runs_.size());
   std::size_t good_end = header_end + 1;
   long line_number = 1;
   for (std::size_t at = header_end + 1; at < contents.size(); ++line_number) {
@@ -197,20 +209,24 @@ void Checkpoint::load(const std::string& contents) {
     if (r.index >= run.episodes || r.seed != episode_seed(run.seed, r.index)) {
       throw CheckpointError(where + " holds an episode that does not belong to its run");
     }
-    std::vector<bool>& done = seen[parsed.run];
-    if (done.empty()) done.resize(run.episodes, false);
-    if (done[r.index]) throw CheckpointError(where + " repeats episode " + std::to_string(r.index));
-    done[r.index] = true;
+    lines[parsed.run].emplace_back(r.index, line_number + 1);
     records_[parsed.run].push_back(std::move(parsed.record));
     at = end + 1;
     good_end = at;
   }
+  for (std::size_t run = 0; run < runs_.size(); ++run) {
+    std::sort(lines[run].begin(), lines[run].end());
+    const auto twice = std::adjacent_find(lines[run].begin(), lines[run].end(),
+                                          [](const auto& a, const auto& b) { return a.first == b.first; });
+    if (twice != lines[run].end()) {
+      throw CheckpointError("the checkpoint " + quoted(path_) + " line " + std::to_string(std::next(twice)->second) +
+                            " repeats episode " + std::to_string(twice->first));
+    }
+    std::sort(records_[run].begin(), records_[run].end(),
+              [](const EpisodeRecord& a, const EpisodeRecord& b) { return a.index < b.index; });
+  }
   if (good_end < contents.size() && ::ftruncate(fd_, static_cast<off_t>(good_end)) != 0) {
     throw CheckpointError(system_error("cannot discard the torn last line of the checkpoint " + quoted(path_)));
-  }
-  for (auto& records : records_) {
-    std::sort(records.begin(), records.end(),
-              [](const EpisodeRecord& a, const EpisodeRecord& b) { return a.index < b.index; });
   }
 }
 

@@ -1,5 +1,6 @@
 #include "eval/checkpoint.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -190,6 +191,46 @@ TEST_F(CheckpointTest, ACheckpointInUseByAnotherRunIsRefused) {
 TEST_F(CheckpointTest, AnUnwritablePathIsRefused) {
   EXPECT_THROW(Checkpoint(dir_ / "missing" / "run.checkpoint", {run()}), CheckpointError);
   EXPECT_THROW(Checkpoint(dir_, {run()}), CheckpointError);  // a directory
+}
+
+TEST_F(CheckpointTest, ADeviceOrAPipeIsRefusedWithoutReadingIt) {
+  // /dev/zero would be read forever, a pipe would block the open: both refused at once.
+  for (const char* device : {"/dev/zero", "/dev/full", "/dev/null"}) {
+    try {
+      const Checkpoint checkpoint(device, {run()});
+      FAIL() << device << " was taken for a checkpoint";
+    } catch (const CheckpointError& e) {
+      EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+    }
+  }
+  const auto fifo = dir_ / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  EXPECT_THROW(Checkpoint(fifo, {run()}), CheckpointError);
+}
+
+TEST_F(CheckpointTest, ARepeatedEpisodeIsNamedWithItsLine) {
+  {
+    Checkpoint checkpoint(path_, {run()});
+    checkpoint.append(0, record(7));
+    checkpoint.append(0, record(2));
+    checkpoint.append(0, record(7));
+    checkpoint.append(0, record(9));
+  }
+  try {
+    const Checkpoint checkpoint(path_, {run()});
+    FAIL() << "a repeated episode was accepted";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 4 repeats episode 7"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(CheckpointTest, AHugeRunCostsNoMemoryForEpisodesNotRun) {
+  // 10^15 planned episodes: a table of one bit per episode would need 125 TB.
+  const RunConfig huge = run(5, 1'000'000'000'000'000ULL);
+  { Checkpoint checkpoint(path_, {huge}); checkpoint.append(0, record(123456789)); }
+  const Checkpoint checkpoint(path_, {huge});
+  ASSERT_EQ(checkpoint.records(0).size(), 1u);
+  EXPECT_EQ(checkpoint.records(0)[0].index, 123456789u);
 }
 
 // The resume path end to end in the library: a run stopped after some records (its sink
