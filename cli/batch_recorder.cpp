@@ -48,6 +48,7 @@ BatchRecorder::BatchRecorder(const BatchOptions& options, std::string command, s
     const std::uint64_t stored = checkpoint_->stored();
     std::uint64_t total = 0;
     for (const eval::RunConfig& r : runs_) total += r.episodes;
+    resumed_finished_run_ = stored == total;
     if (stored > 0 || checkpoint_->discarded_torn_line()) {
       std::cerr << "olfsearch: resuming from the checkpoint '" << options.checkpoint << "': " << stored << " of "
                 << total << " episodes done"
@@ -71,9 +72,12 @@ eval::Evaluation BatchRecorder::evaluate(std::size_t run, const eval::Scenario& 
   }
   eval::RunJournal journal;
   if (checkpoint_) journal = checkpoint_->journal(run);
+  const bool all_stored = checkpoint_ && checkpoint_->records(run).size() == planned.episodes;
   eval::Evaluation evaluation =
       eval::evaluate_across_ranks(scenario, policy, planned.episodes, options, std::move(journal));
   if (checkpoint_) checkpoint_->sync();
+  // Nothing ran: no time was measured, and no rate can be given.
+  if (all_stored) evaluation.wall_seconds = 0.0;
   return evaluation;
 }
 
@@ -83,6 +87,13 @@ std::int64_t BatchRecorder::record(std::span<const eval::Report> reports) {
   runs.reserve(reports.size());
   for (const eval::Report& r : reports) runs.push_back(r.evaluation);
   try {
+    if (resumed_finished_run_) {
+      if (const std::int64_t same = store_->find_same(command_, runs); same != 0) {
+        std::cout << "every episode came from the checkpoint: this is experiment " << same << " of "
+                  << store_->path().string() << ", recorded before; nothing new recorded\n";
+        return same;
+      }
+    }
     const std::int64_t id = store_->record(eval::describe_experiment(command_, command_line()), runs);
     std::cout << "recorded as experiment " << id << " in " << store_->path().string() << "\n";
     return id;

@@ -47,7 +47,9 @@ class BatchRecorder {
                             const eval::EvaluatorOptions& options);
 
   // Records the finished runs as one experiment in --db; returns its id, or 0 when there
-  // is no store (or on ranks other than 0).
+  // is no store (or on ranks other than 0). A rerun whose every episode came from the
+  // checkpoint records nothing when the store holds the same experiment: it says so and
+  // returns that experiment's id.
   std::int64_t record(std::span<const eval::Report> reports);
 
  private:
@@ -55,6 +57,9 @@ class BatchRecorder {
   std::vector<eval::RunConfig> runs_;
   std::unique_ptr<eval::Checkpoint> checkpoint_;
   std::unique_ptr<eval::ResultsStore> store_;
+  // Whether the checkpoint held every episode when opened: a rerun of a finished command,
+  // which records nothing when the store already holds its experiment.
+  bool resumed_finished_run_ = false;
 };
 
 }  // namespace olfsearch::cli

@@ -1,10 +1,14 @@
 #include "eval/results_store.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <ctime>
+#include <optional>
 #include <string_view>
 #include <utility>
 
 #include <sqlite3.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
@@ -139,8 +143,9 @@ std::int64_t pragma(sqlite3* db, const char* name, const std::filesystem::path& 
 // A transaction rolled back unless committed, so that an exception leaves nothing behind.
 class Transaction {
  public:
-  Transaction(sqlite3* db, const std::filesystem::path& path) : db_(db), path_(path) {
-    execute(db_, "BEGIN IMMEDIATE", path_);
+  Transaction(sqlite3* db, const std::filesystem::path& path, const char* begin = "BEGIN IMMEDIATE")
+      : db_(db), path_(path) {
+    execute(db_, begin, path_);
   }
   ~Transaction() {
     if (!committed_) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
@@ -155,6 +160,23 @@ class Transaction {
   const std::filesystem::path& path_;
   bool committed_ = false;
 };
+
+// How long a writer waits for another's transaction (the schema's creation, or a whole
+// experiment's records) before it gives up.
+constexpr int kBusyTimeoutMilliseconds = 60000;
+
+// A store opened for writing must be writable now, not at the end of a long run: SQLite
+// opens a file it cannot write read-only without a word, and writes its rollback
+// journal beside the store.
+void refuse_unwritable(sqlite3* db, const std::filesystem::path& path) {
+  const std::string name = "the results store '" + path.string() + "'";
+  if (sqlite3_db_readonly(db, "main") == 1) throw ResultsStoreError(name + " cannot be written (read-only)");
+  const std::filesystem::path directory = path.has_parent_path() ? path.parent_path() : ".";
+  if (::access(directory.c_str(), W_OK | X_OK) != 0) {
+    throw ResultsStoreError(name + " cannot be written: its directory '" + directory.string() +
+                            "', where its journal goes, is not writable: " + std::strerror(errno));
+  }
+}
 
 std::string utc_now() {
   const std::time_t now = std::time(nullptr);
@@ -179,9 +201,11 @@ ExperimentInfo describe_experiment(std::string command, std::string command_line
 
 ResultsStore::ResultsStore(const std::filesystem::path& path, Access access) : path_(path) {
   const std::string name = "results store '" + path_.string() + "'";
-  if (access == Access::read_only && !std::filesystem::exists(path_)) {
-    throw ResultsStoreError("there is no " + name);
-  }
+  struct stat st {};
+  const bool exists = ::stat(path_.c_str(), &st) == 0;
+  if (access == Access::read_only && !exists) throw ResultsStoreError("there is no " + name);
+  // A device or a pipe would be read as an empty store and written through.
+  if (exists && !S_ISREG(st.st_mode)) throw ResultsStoreError("the " + name + " is not a regular file");
   const int flags = access == Access::read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
   if (sqlite3_open_v2(path_.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
     const std::string reason = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
@@ -189,27 +213,33 @@ ResultsStore::ResultsStore(const std::filesystem::path& path, Access access) : p
     throw ResultsStoreError("cannot open the " + name + ": " + reason);
   }
   try {
-    sqlite3_busy_timeout(db_, 10000);
+    sqlite3_busy_timeout(db_, kBusyTimeoutMilliseconds);
     sqlite3_extended_result_codes(db_, 1);
-    // Reading the header tells an SQLite file from any other.
+    if (access == Access::read_write) refuse_unwritable(db_, path_);
+    // Reading the header tells an SQLite file from any other. A writer creates the
+    // schema in the same exclusive transaction as it reads the header, so that of two
+    // first writers one creates it and the other finds it made.
+    std::optional<Transaction> creation;
     std::int64_t version = 0;
     std::int64_t application = 0;
     std::int64_t tables = 0;
     try {
+      if (access == Access::read_write) creation.emplace(db_, path_, "BEGIN EXCLUSIVE");
       version = pragma(db_, "user_version", path_);
       application = pragma(db_, "application_id", path_);
       Statement count(db_, "SELECT count(*) FROM sqlite_master", path_);
       tables = count.step() ? count.integer(0) : 0;
     } catch (const ResultsStoreError&) {
+      // A busy or failing disk is reported as it is; only a header SQLite does not know
+      // means another kind of file.
+      if ((sqlite3_extended_errcode(db_) & 0xff) != SQLITE_NOTADB) throw;
       throw ResultsStoreError("the file '" + path_.string() + "' is not an olfsearch results store (not SQLite)");
     }
     const bool empty = version == 0 && application == 0 && tables == 0;
     if (empty && access == Access::read_write) {
-      Transaction create(db_, path_);
       execute(db_, kSchema, path_);
       execute(db_, ("PRAGMA application_id = " + std::to_string(kResultsStoreApplicationId)).c_str(), path_);
       execute(db_, ("PRAGMA user_version = " + std::to_string(kResultsStoreSchemaVersion)).c_str(), path_);
-      create.commit();
     } else if (application != kResultsStoreApplicationId) {
       throw ResultsStoreError("the file '" + path_.string() + "' is not an olfsearch results store");
     } else if (version != kResultsStoreSchemaVersion) {
@@ -217,6 +247,7 @@ ResultsStore::ResultsStore(const std::filesystem::path& path, Access access) : p
                               "; this olfsearch reads version " + std::to_string(kResultsStoreSchemaVersion) +
                               " (see docs/results-store.md)");
     }
+    if (creation) creation->commit();
     execute(db_, "PRAGMA foreign_keys = ON", path_);
   } catch (...) {
     sqlite3_close(db_);
@@ -281,6 +312,66 @@ std::int64_t ResultsStore::record(const ExperimentInfo& info, std::span<const Ev
   return id;
 }
 
+void ResultsStore::verify() const {
+  const std::string name = "the results store '" + path_.string() + "'";
+  {
+    Statement check(db_, "PRAGMA quick_check", path_);
+    std::string problems;
+    int count = 0;
+    while (check.step()) {
+      const std::string line = check.text(0);
+      if (line == "ok") continue;
+      if (count++ < 2) problems += (problems.empty() ? "" : "; ") + line;
+    }
+    if (count > 0) {
+      throw ResultsStoreError(name + " is damaged (SQLite's quick_check: " + problems +
+                              (count > 2 ? "; and " + std::to_string(count - 2) + " more" : std::string()) +
+                              "); restore it from a copy");
+    }
+  }
+  Statement counts(db_,
+                   "SELECT r.experiment_id, r.position, r.episodes, "
+                   "(SELECT count(*) FROM episodes e WHERE e.run_id = r.id) FROM runs r ORDER BY r.id",
+                   path_);
+  while (counts.step()) {
+    if (counts.integer(2) != counts.integer(3)) {
+      throw ResultsStoreError(name + " is damaged: run " + std::to_string(counts.integer(1)) + " of experiment " +
+                              std::to_string(counts.integer(0)) + " ran " + std::to_string(counts.integer(2)) +
+                              " episodes but the store holds " + std::to_string(counts.integer(3)) +
+                              " of their records; restore it from a copy");
+    }
+  }
+  Statement orphans(db_,
+                    "SELECT count(*) FROM experiments x WHERE NOT EXISTS "
+                    "(SELECT 1 FROM runs r WHERE r.experiment_id = x.id)",
+                    path_);
+  if (orphans.step() && orphans.integer(0) > 0) {
+    throw ResultsStoreError(name + " is damaged: " + std::to_string(orphans.integer(0)) +
+                            " experiment(s) without any run; restore it from a copy");
+  }
+}
+
+std::int64_t ResultsStore::find_same(const std::string& command, std::span<const Evaluation> runs) const {
+  if (runs.empty()) return 0;
+  Statement candidates(db_,
+                       "SELECT x.id FROM experiments x WHERE x.command = ? AND x.seed = ? AND "
+                       "(SELECT count(*) FROM runs r WHERE r.experiment_id = x.id) = ? ORDER BY x.id DESC",
+                       path_);
+  candidates.bind(1, command).bind(2, as_stored(runs.front().config.seed));
+  candidates.bind(3, static_cast<std::int64_t>(runs.size()));
+  std::vector<std::int64_t> ids;
+  while (candidates.step()) ids.push_back(candidates.integer(0));
+  for (const std::int64_t id : ids) {
+    const std::vector<Evaluation> stored = load(id);
+    bool same = stored.size() == runs.size();
+    for (std::size_t k = 0; same && k < runs.size(); ++k) {
+      same = stored[k].config == runs[k].config && stored[k].records == runs[k].records;
+    }
+    if (same) return id;
+  }
+  return 0;
+}
+
 std::vector<ExperimentSummary> ResultsStore::experiments() const {
   std::vector<ExperimentSummary> out;
   Statement experiments(db_, "SELECT id, command, command_line, version, host, date, seed FROM experiments ORDER BY id",
@@ -302,7 +393,12 @@ std::vector<ExperimentSummary> ResultsStore::experiments() const {
       s.ranks = static_cast<unsigned>(runs.integer(3));
       if (s.scenario.empty()) {
         try {
-          s.scenario = nlohmann::json::parse(runs.text(4)).value("scenario", nlohmann::json::object()).dump();
+          const nlohmann::json scenario =
+              nlohmann::json::parse(runs.text(4)).value("scenario", nlohmann::json::object());
+          s.scenario = scenario.dump();
+          s.world = scenario.value("world", "");
+          const nlohmann::json start = scenario.value("start", nlohmann::json());
+          if (start.is_array() && start.size() >= 2) s.start = start[0].dump() + "," + start[1].dump();
         } catch (const nlohmann::json::exception&) {
           s.scenario = "?";
         }

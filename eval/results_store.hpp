@@ -54,6 +54,8 @@ struct ExperimentSummary {
   ExperimentInfo info;
   std::vector<std::string> policies;  // the runs' specs, in order
   std::string scenario;               // the first run's scenario, as JSON
+  std::string world;                  // the first run's world: "lattice", "isotropic"
+  std::string start;                  // the first run's start "X,Y" (lattice), else ""
   std::uint64_t seed = 0;             // the first run's
   std::uint64_t episodes = 0;         // over all runs
   unsigned ranks = 1;
@@ -75,6 +77,16 @@ class ResultsStore {
 
   // Records an experiment of `runs` (at least one) in one transaction; returns its id.
   std::int64_t record(const ExperimentInfo& info, std::span<const Evaluation> runs);
+
+  // Checks the store before anything is read from it: SQLite's quick_check of every page
+  // and index, and that each run holds as many episode records as it says it ran.
+  // Throws ResultsStoreError saying what is wrong (a damaged store is never reported on).
+  void verify() const;
+
+  // The experiment of `command` whose runs have exactly the configurations of `runs`
+  // (policy, scenario, seed, episodes) and whose records equal theirs, the newest such;
+  // 0 when there is none. A rerun of a finished checkpointed command finds its first run.
+  std::int64_t find_same(const std::string& command, std::span<const Evaluation> runs) const;
 
   // Every experiment, oldest first.
   std::vector<ExperimentSummary> experiments() const;

@@ -3,10 +3,14 @@
 #include <sqlite3.h>
 #include <unistd.h>
 
+#include <array>
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <span>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -156,6 +160,109 @@ TEST_F(ResultsStoreTest, AnUnwritablePathIsRefused) {
 TEST_F(ResultsStoreTest, AnUnknownExperimentIsAnError) {
   const ResultsStore store(path_, ResultsStore::Access::read_write);
   EXPECT_THROW(store.load(1), ResultsStoreError);
+}
+
+TEST_F(ResultsStoreTest, TwoFirstWritersOfANewStoreBothSucceed) {
+  // Each trial: two connections open the same missing store at the same moment, as two
+  // commands started together would. Before the schema's creation was one exclusive
+  // transaction with the header read inside it, 2 of 20 such trials (with processes)
+  // failed with "table experiments already exists"; at that rate 20 trials show a
+  // regression with probability 1 - 0.9^20 = 0.88.
+  for (int trial = 0; trial < 20; ++trial) {
+    const std::filesystem::path path = dir_ / ("concurrent-" + std::to_string(trial) + ".db");
+    std::atomic<int> ready{0};
+    std::array<std::string, 2> errors;
+    std::array<std::int64_t, 2> ids{};
+    const auto writer = [&](int k) {
+      ready.fetch_add(1);
+      while (ready.load() < 2) {
+      }
+      try {
+        ResultsStore store(path, ResultsStore::Access::read_write);
+        const Evaluation e = evaluation("cone", 1 + static_cast<std::uint64_t>(k), 3);
+        ids[static_cast<std::size_t>(k)] = store.record(describe_experiment("evaluate", "test"), std::span(&e, 1));
+      } catch (const std::exception& error) {
+        errors[static_cast<std::size_t>(k)] = error.what();
+      }
+    };
+    std::thread a(writer, 0);
+    std::thread b(writer, 1);
+    a.join();
+    b.join();
+    EXPECT_EQ(errors[0], "") << "trial " << trial;
+    EXPECT_EQ(errors[1], "") << "trial " << trial;
+    const ResultsStore store(path, ResultsStore::Access::read_only);
+    EXPECT_EQ(store.experiments().size(), 2u) << "trial " << trial;
+    EXPECT_NE(ids[0], ids[1]);
+  }
+}
+
+TEST_F(ResultsStoreTest, AnIntactStorePassesItsCheck) {
+  {
+    ResultsStore store(path_, ResultsStore::Access::read_write);
+    const Evaluation e = evaluation("cone", 1, 10);
+    store.record(describe_experiment("evaluate", "test"), std::span(&e, 1));
+  }
+  const ResultsStore store(path_, ResultsStore::Access::read_only);
+  EXPECT_NO_THROW(store.verify());
+}
+
+TEST_F(ResultsStoreTest, DeletedRecordsAreFoundByTheCheck) {
+  {
+    ResultsStore store(path_, ResultsStore::Access::read_write);
+    const Evaluation e = evaluation("cone", 1, 10);
+    store.record(describe_experiment("evaluate", "test"), std::span(&e, 1));
+  }
+  tamper("DELETE FROM episodes WHERE episode >= 7");
+  const ResultsStore store(path_, ResultsStore::Access::read_only);
+  try {
+    store.verify();
+    FAIL() << "a store missing records passed its check";
+  } catch (const ResultsStoreError& e) {
+    EXPECT_NE(std::string(e.what()).find("ran 10 episodes but the store holds 7"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(ResultsStoreTest, AStoreWithADamagedPageFailsTheCheck) {
+  {
+    ResultsStore store(path_, ResultsStore::Access::read_write);
+    const Evaluation e = evaluation("cone", 1, 2000);
+    store.record(describe_experiment("evaluate", "test"), std::span(&e, 1));
+  }
+  // Garbles the middle of the third page (a b-tree page of the records): SQLite still
+  // opens the file, its quick_check finds the page's cells out of order.
+  {
+    std::fstream file(path_, std::ios::in | std::ios::out | std::ios::binary);
+    file.seekp(2 * 4096 + 1000);
+    const std::string garbage(300, '\x5a');
+    file.write(garbage.data(), static_cast<std::streamsize>(garbage.size()));
+  }
+  try {
+    const ResultsStore store(path_, ResultsStore::Access::read_only);
+    store.verify();
+    FAIL() << "a damaged store passed its check";
+  } catch (const ResultsStoreError& e) {
+    EXPECT_NE(std::string(e.what()).find("damaged"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(ResultsStoreTest, TheSameExperimentIsFoundAndAnotherIsNot) {
+  ResultsStore store(path_, ResultsStore::Access::read_write);
+  const Evaluation e = evaluation("cone", 1, 10);
+  const std::int64_t id = store.record(describe_experiment("evaluate", "test"), std::span(&e, 1));
+  EXPECT_EQ(store.find_same("evaluate", std::span(&e, 1)), id);
+  EXPECT_EQ(store.find_same("compare", std::span(&e, 1)), 0);
+  const Evaluation other_seed = evaluation("cone", 2, 10);
+  EXPECT_EQ(store.find_same("evaluate", std::span(&other_seed, 1)), 0);
+  Evaluation other_records = e;
+  other_records.records[3].steps += 1;
+  EXPECT_EQ(store.find_same("evaluate", std::span(&other_records, 1)), 0);
+}
+
+TEST_F(ResultsStoreTest, ADeviceIsNoStore) {
+  EXPECT_THROW(ResultsStore("/dev/zero", ResultsStore::Access::read_write), ResultsStoreError);
+  EXPECT_THROW(ResultsStore("/dev/null", ResultsStore::Access::read_only), ResultsStoreError);
+  EXPECT_THROW(ResultsStore(dir_, ResultsStore::Access::read_write), ResultsStoreError);
 }
 
 }  // namespace
