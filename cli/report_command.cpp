@@ -10,6 +10,8 @@
 
 #include "cli/command.hpp"
 #include "cli/options.hpp"
+#include "eval/distributed.hpp"
+#include "eval/ompl_export.hpp"
 #include "eval/records_csv.hpp"
 #include "eval/report.hpp"
 #include "eval/results_store.hpp"
@@ -23,6 +25,7 @@ struct ReportOptions {
   std::string experiments;  // "ID,ID,..."; empty: list them all
   std::string json;
   std::string csv;
+  std::string ompl;  // OMPL benchmark database to export to; empty: none
 };
 
 std::vector<std::int64_t> parse_ids(const std::string& text) {
@@ -45,16 +48,17 @@ void list_experiments(const eval::ResultsStore& store, std::ostream& out) {
     return;
   }
   char line[256];
-  std::snprintf(line, sizeof line, "%5s  %-20s  %-9s %12s %5s %10s  %-8s %-14s %s\n", "id", "date (UTC)", "command",
-                "episodes", "ranks", "wall s", "version", "host", "policies");
+  std::snprintf(line, sizeof line, "%5s  %-20s  %-9s %-9s %-11s %12s %5s %10s  %-8s %-14s %s\n", "id",
+                "date (UTC)", "command", "world", "start", "episodes", "ranks", "wall s", "version", "host",
+                "policies");
   out << line;
   for (const eval::ExperimentSummary& e : all) {
     std::string policies;
     for (const std::string& p : e.policies) policies += (policies.empty() ? "" : " ") + p;
-    std::snprintf(line, sizeof line, "%5lld  %-20s  %-9s %12llu %5u %10.2f  %-8s %-14s ",
-                  static_cast<long long>(e.id), e.info.date.c_str(), e.info.command.c_str(),
-                  static_cast<unsigned long long>(e.episodes), e.ranks, e.wall_seconds, e.info.version.c_str(),
-                  e.info.host.c_str());
+    std::snprintf(line, sizeof line, "%5lld  %-20s  %-9s %-9s %-11s %12llu %5u %10.2f  %-8s %-14s ",
+                  static_cast<long long>(e.id), e.info.date.c_str(), e.info.command.c_str(), e.world.c_str(),
+                  e.start.empty() ? "-" : e.start.c_str(), static_cast<unsigned long long>(e.episodes), e.ranks,
+                  e.wall_seconds, e.info.version.c_str(), e.info.host.c_str());
     out << line << policies << "\n";
   }
 }
@@ -76,7 +80,18 @@ void compare_experiments(const eval::ResultsStore& store, const std::vector<std:
     out << "experiment " << id << ": " << s.info.command << " on " << s.info.date << " at " << s.info.host
         << " (olfsearch " << s.info.version << "): " << s.info.command_line << "\n";
   }
-  eval::print_table(out, reports);
+  // The table names each row's experiment, world and start: two runs of one policy from
+  // different experiments or starts are told apart. The reports written stay as stored.
+  std::vector<eval::Report> shown = reports;
+  for (std::size_t k = 0; k < shown.size(); ++k) {
+    const nlohmann::json& scenario = shown[k].evaluation.config.scenario;
+    std::string where = scenario.value("world", "?");
+    const nlohmann::json start = scenario.value("start", nlohmann::json());
+    if (start.is_array() && start.size() >= 2) where += " " + start[0].dump() + "," + start[1].dump();
+    shown[k].evaluation.config.policy = "#" + std::to_string(experiment_of[k]) + " " + where + " " +
+                                        shown[k].evaluation.config.policy;
+  }
+  eval::print_table(out, shown);
 
   if (json) {
     nlohmann::json list = eval::to_json(std::span<const eval::Report>(reports));
@@ -103,9 +118,17 @@ void run_report(const ReportOptions& o) {
     throw UsageError("--json and --csv export chosen experiments: add --experiments ID,ID,...");
   }
   const std::vector<std::int64_t> ids = o.experiments.empty() ? std::vector<std::int64_t>{} : parse_ids(o.experiments);
+  refuse_shared_paths({{"--db", o.db}, {"--json", o.json}, {"--csv", o.csv}, {"--ompl", o.ompl}});
   std::unique_ptr<eval::ResultsStore> store;
   try {
     store = std::make_unique<eval::ResultsStore>(o.db, eval::ResultsStore::Access::read_only);
+    store->verify();
+    if (!o.ompl.empty()) {
+      if (eval::is_output_process()) eval::export_ompl_benchmark(*store, ids, o.ompl);
+      std::cout << "exported " << (ids.empty() ? std::string("every experiment") : "experiments " + o.experiments)
+                << " to the OMPL benchmark database " << o.ompl << " (Planner Arena reads it)\n";
+      if (o.json.empty() && o.csv.empty()) return;
+    }
     if (ids.empty()) {
       list_experiments(*store, std::cout);
     } else {
@@ -113,6 +136,8 @@ void run_report(const ReportOptions& o) {
     }
   } catch (const eval::ResultsStoreError& e) {
     throw UsageError(std::string("--db: ") + e.what());
+  } catch (const eval::OutputFileError& e) {
+    throw UsageError(std::string("--ompl: ") + e.what());
   }
 }
 
@@ -127,6 +152,9 @@ void add_report_command(CLI::App& app) {
   command->add_option("--experiments", options->experiments, "Experiment ids to compare, e.g. 3,5 (default: list all)");
   command->add_option("--json", options->json, "Write the chosen experiments' JSON reports to FILE");
   command->add_option("--csv", options->csv, "Write the chosen experiments' per-episode records to FILE");
+  command->add_option("--ompl", options->ompl,
+                      "Export the chosen experiments (default: all) to FILE in OMPL's benchmark database layout, "
+                      "for Planner Arena");
   command->callback([options] { run_report(*options); });
 }
 

@@ -31,6 +31,7 @@ olfsearch_module(eval
     reproduction_report.cpp
     reproduction.cpp
     atomic_file.cpp
+    ompl_export.cpp
   DEPENDS
     olfsearch::policies NLopt::nlopt nlohmann_json::nlohmann_json Threads::Threads)
 

@@ -144,7 +144,7 @@ void print_table(std::ostream& out, std::span<const Report> reports) {
                   static_cast<int>(name_width), r.evaluation.config.policy.c_str(),
                   static_cast<unsigned long long>(s.episodes), static_cast<unsigned long long>(s.found),
                   miss.c_str(), mean.c_str(), steps(t.median).c_str(), steps(t.p10).c_str(), steps(t.p90).c_str(),
-                  steps(t.std).c_str(), format("%.0f", rate).c_str());
+                  steps(t.std).c_str(), std::isfinite(rate) ? format("%.0f", rate).c_str() : "-");
     out << line;
   }
   for (const Report& r : reports) {
