@@ -2,17 +2,20 @@
 """Draws the paper's figures from a reproduction output directory.
 
     /usr/bin/python3 docs/plots/olfsearch_plots.py OUT_DIR [--to DIR] [--only NAME,...]
+    /usr/bin/python3 docs/plots/olfsearch_plots.py --db FILE [--experiments ID,...] --to DIR
 
 reads the CSV files that `olfsearch reproduce --out OUT_DIR` writes (their columns are
-described in docs/plots/README.md) and writes each figure as PNG and SVG into DIR
-(default OUT_DIR/figures). A figure whose input is missing or empty is skipped with a
+described in docs/plots/README.md), or with --db the per-episode records of a results
+store (docs/results-store.md, through store.StoreSource: every experiment, or the chosen
+ones), and writes each figure as PNG and SVG into DIR (default OUT_DIR/figures, or
+./figures with --db). A figure whose input is missing or empty is skipped with a
 note on stderr; a malformed file (a missing column, a value that is not a number) is
 reported and makes the script exit with status 1 once every other figure is drawn.
 
 Data flow: every figure is drawn by plot_<name>(data, ...) from what load_<name>(source)
 returns, and every load_* reads its tables only through source.table(name, columns).
-CsvSource reads OUT_DIR/<name>.csv; a source backed by the SQLite results store needs
-only a table() method of the same shape.
+CsvSource reads OUT_DIR/<name>.csv; store.StoreSource derives the same tables from a
+results store.
 
 Needs matplotlib and numpy (Debian: python3-matplotlib, which brings python3-numpy).
 """
@@ -516,18 +519,39 @@ def figures(diffusivity):
 
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("out_dir", help="the directory `olfsearch reproduce --out` wrote")
+    parser.add_argument("out_dir", nargs="?", help="the directory `olfsearch reproduce --out` wrote")
+    parser.add_argument("--db", help="draw from this results store instead of OUT_DIR's CSV files")
+    parser.add_argument("--experiments", help="with --db: comma-separated experiment ids (default: all)")
     parser.add_argument("--to", help="where to write the figures (default OUT_DIR/figures)")
     parser.add_argument("--only", help="comma-separated figure names (default: all)")
     parser.add_argument("--diffusivity", type=float,
                         help="eddy diffusivity D (default: run_info.csv, else 1/3)")
     args = parser.parse_args(argv)
 
-    if not os.path.isdir(args.out_dir):
-        print(f"olfsearch_plots: {args.out_dir} is not a directory", file=sys.stderr)
-        return 2
-    source = CsvSource(args.out_dir)
-    out_dir = args.to or os.path.join(args.out_dir, "figures")
+    if args.db is not None:
+        if args.out_dir is not None:
+            print("olfsearch_plots: give OUT_DIR or --db, not both", file=sys.stderr)
+            return 2
+        try:
+            ids = None if not args.experiments else [int(i) for i in args.experiments.split(",")]
+        except ValueError:
+            print(f"olfsearch_plots: --experiments expects ids like 1,3, got '{args.experiments}'",
+                  file=sys.stderr)
+            return 2
+        import store  # docs/plots/store.py, beside this script
+        try:
+            source = store.StoreSource(args.db, ids, missing=Missing)
+        except store.StoreError as error:
+            print(f"olfsearch_plots: {error}", file=sys.stderr)
+            return 2
+        out_dir = args.to or "figures"
+    else:
+        if args.out_dir is None or not os.path.isdir(args.out_dir):
+            print(f"olfsearch_plots: {args.out_dir or 'OUT_DIR (or --db FILE)'} is not a directory",
+                  file=sys.stderr)
+            return 2
+        source = CsvSource(args.out_dir)
+        out_dir = args.to or os.path.join(args.out_dir, "figures")
     os.makedirs(out_dir, exist_ok=True)
     try:
         diffusivity = diffusivity_of(source, args.diffusivity)
