@@ -8,6 +8,7 @@
 #include <iostream>
 #include <limits>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "cli/command.hpp"
@@ -227,6 +228,18 @@ void close_output(eval::AtomicFile& out, const std::string& /*path: the error na
   }
 }
 
+namespace {
+
+// A device or a pipe (/dev/null, /dev/stdout): written in place, it holds nothing that one
+// output could destroy for another. Where a file is needed (a checkpoint, a store) it is
+// refused on its own.
+bool holds_nothing(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
+}
+
+}  // namespace
+
 bool flush_standard_output() {
   errno = 0;
   std::cout.flush();
@@ -239,7 +252,7 @@ bool flush_standard_output() {
 void refuse_shared_paths(const std::vector<NamedPath>& paths) {
   for (std::size_t i = 0; i < paths.size(); ++i) {
     for (std::size_t j = i + 1; j < paths.size(); ++j) {
-      if (paths[i].path.empty() || paths[j].path.empty()) continue;
+      if (paths[i].path.empty() || paths[j].path.empty() || holds_nothing(paths[i].path)) continue;
       if (eval::same_file(paths[i].path, paths[j].path)) {
         throw UsageError(paths[i].option + " and " + paths[j].option + " name the same file ('" + paths[i].path +
                          "', '" + paths[j].path + "'): give each its own");

@@ -53,9 +53,9 @@ void write_snapshot(const plume::BruteForcePlume& plume, eval::AtomicFile& out,
   close_output(out, path);
 }
 
-std::string scientific(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.2g", value);
+std::string scientific(double value, int digits = 2) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.*g", digits, value);
   return text;
 }
 
@@ -68,7 +68,7 @@ void refuse_endless_run(const plume::PlumeParams& params, int rows, long steps) 
   const double patches = (rows + 1.0) / (1.0 - params.p_stall);
   const double moves = patches * (patches + static_cast<double>(steps));
   if (moves > kMaxPatchMoves) {
-    throw UsageError("--stall " + scientific(params.p_stall) + " with --rows " + std::to_string(rows) +
+    throw UsageError("--stall " + scientific(params.p_stall, 16) + " with --rows " + std::to_string(rows) +
                      " and --steps " + std::to_string(steps) + " needs about " + scientific(moves) +
                      " patch moves, beyond the limit of " + scientific(kMaxPatchMoves) +
                      " (minutes of CPU): lower --stall, --rows or --steps");
@@ -76,7 +76,7 @@ void refuse_endless_run(const plume::PlumeParams& params, int rows, long steps) 
   if (params.p_stall > 0.0) {
     const double needed = kBatches * kStallLengthsPerBatch / (1.0 - params.p_stall);
     if (static_cast<double>(steps) < needed) {
-      throw UsageError("--stall " + scientific(params.p_stall) + " needs --steps of at least " +
+      throw UsageError("--stall " + scientific(params.p_stall, 16) + " needs --steps of at least " +
                        std::to_string(static_cast<long>(std::ceil(needed))) +
                        " for a standard error: a stalled patch stays about 1 / (1 - p_stall) steps in a row, "
                        "and the error comes from " + std::to_string(kBatches) + " batches each " +

@@ -314,6 +314,18 @@ std::int64_t ResultsStore::record(const ExperimentInfo& info, std::span<const Ev
 
 void ResultsStore::verify() const {
   const std::string name = "the results store '" + path_.string() + "'";
+  try {
+    verify_contents();
+  } catch (const ResultsStoreError&) {
+    // A page too damaged for the check itself to read: SQLite's own word for it.
+    const int code = sqlite3_extended_errcode(db_) & 0xff;
+    if (code != SQLITE_CORRUPT && code != SQLITE_NOTADB) throw;
+    throw ResultsStoreError(name + " is damaged (SQLite: " + sqlite3_errmsg(db_) + "); restore it from a copy");
+  }
+}
+
+void ResultsStore::verify_contents() const {
+  const std::string name = "the results store '" + path_.string() + "'";
   {
     Statement check(db_, "PRAGMA quick_check", path_);
     std::string problems;

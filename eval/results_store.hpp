@@ -97,6 +97,8 @@ class ResultsStore {
   const std::filesystem::path& path() const { return path_; }
 
  private:
+  void verify_contents() const;
+
   std::filesystem::path path_;
   sqlite3* db_ = nullptr;
 };

@@ -165,9 +165,10 @@ TEST_F(ResultsStoreTest, AnUnknownExperimentIsAnError) {
 TEST_F(ResultsStoreTest, TwoFirstWritersOfANewStoreBothSucceed) {
   // Each trial: two connections open the same missing store at the same moment, as two
   // commands started together would. Before the schema's creation was one exclusive
-  // transaction with the header read inside it, 2 of 20 such trials (with processes)
-  // failed with "table experiments already exists"; at that rate 20 trials show a
-  // regression with probability 1 - 0.9^20 = 0.88.
+  // transaction with the header read inside it, 10 of 20 such trials with two processes
+  // failed ("table experiments already exists", "not an olfsearch results store"); at
+  // even a fifth of that rate, 20 trials show a regression with probability
+  // 1 - 0.9^20 = 0.88.
   for (int trial = 0; trial < 20; ++trial) {
     const std::filesystem::path path = dir_ / ("concurrent-" + std::to_string(trial) + ".db");
     std::atomic<int> ready{0};
@@ -229,12 +230,13 @@ TEST_F(ResultsStoreTest, AStoreWithADamagedPageFailsTheCheck) {
     const Evaluation e = evaluation("cone", 1, 2000);
     store.record(describe_experiment("evaluate", "test"), std::span(&e, 1));
   }
-  // Garbles the middle of the third page (a b-tree page of the records): SQLite still
-  // opens the file, its quick_check finds the page's cells out of order.
+  // Garbles the header of the last page (a b-tree page of the records): SQLite still
+  // opens the file, its quick_check finds a page of no known type.
   {
+    const auto size = std::filesystem::file_size(path_);
     std::fstream file(path_, std::ios::in | std::ios::out | std::ios::binary);
-    file.seekp(2 * 4096 + 1000);
-    const std::string garbage(300, '\x5a');
+    file.seekp(static_cast<std::streamoff>(size - 4096));
+    const std::string garbage(16, '\x33');
     file.write(garbage.data(), static_cast<std::streamsize>(garbage.size()));
   }
   try {
