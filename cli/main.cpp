@@ -1,10 +1,13 @@
 // olfsearch: the command line (DESIGN §5). Errors are caught here, once.
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <iostream>
 #include <string>
 
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "run/batch_runner.hpp"
 #include "run/distributed.hpp"
 
@@ -52,9 +55,9 @@ int main(int argc, char** argv) {
     if (mpi.rank() == 0) write_error_line(std::string("olfsearch: ") + e.what() + " (see olfsearch --help)");
     return 2;
   } catch (const olfsearch::run::BatchError& e) {
-    // Every rank opens the same files, but only rank 0 reports them.
     const char* option = e.source == olfsearch::run::BatchError::Source::checkpoint ? "--checkpoint" : "--db";
-    write_error_line(std::string("olfsearch: error: ") + option + ": " + e.what());
+    const std::string who = mpi.size() > 1 ? "olfsearch (rank " + std::to_string(mpi.rank()) + ")" : "olfsearch";
+    write_error_line(who + ": error: " + option + ": " + e.what());
     mpi.abort(2);
     return 2;
   } catch (const std::exception& e) {
@@ -62,6 +65,11 @@ int main(int argc, char** argv) {
     write_error_line(who + ": error: " + e.what());
     // The other ranks may be waiting for this one: end the whole job.
     mpi.abort(2);
+    return 2;
+  }
+  // A full disk or a closed pipe behind stdout is a failed run, not a quiet success.
+  if (mpi.rank() == 0 && !olfsearch::cli::flush_standard_output()) {
+    write_error_line(std::string("olfsearch: error: writing the standard output failed: ") + std::strerror(errno));
     return 2;
   }
   return 0;

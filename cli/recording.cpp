@@ -18,8 +18,13 @@ std::unique_ptr<run::BatchRunner> open_runner(std::string command, nlohmann::jso
 }
 
 void record_runs(run::BatchRunner& runner) {
-  if (const auto id = runner.record()) {
-    std::cout << "recorded as experiment " << *id << " in " << runner.store_path().string() << "\n";
+  const auto recorded = runner.record();
+  if (!recorded) return;
+  if (recorded->added) {
+    std::cout << "recorded as experiment " << recorded->experiment << " in " << runner.store_path().string() << "\n";
+  } else {
+    std::cout << "every episode came from the checkpoint: this is experiment " << recorded->experiment << " of "
+              << runner.store_path().string() << ", recorded before; nothing new recorded\n";
   }
 }
 

@@ -63,6 +63,7 @@ void run_tune(const TuneOptions& o) {
   const eval::Scenario scenario = o.scenario.scenario();
   tune::TunerOptions options = tuner_options(o);
   options.validate(*policy);
+  refuse_shared_paths(o.batch);
   const auto json = open_output(o.batch.json, "--json");
   const auto csv = open_output(o.batch.csv, "--csv");
   // The tuner's next point depends only on the episodes of the last: the same request makes

@@ -15,4 +15,6 @@ endif()
 find_package(olfsearch 0.1 REQUIRED)
 
 add_executable(casting_example main.cpp casting_policy.cpp)
-target_link_libraries(casting_example PRIVATE olfsearch::eval)
+# The policy needs olfsearch::eval; the example's report (stats::make_report) needs
+# olfsearch::stats. Neither links SQLite nor MPI.
+target_link_libraries(casting_example PRIVATE olfsearch::stats)

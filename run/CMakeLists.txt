@@ -4,6 +4,8 @@
 olfsearch_module(run
   SOURCES
     version.cpp
+    atomic_file.cpp
+    ompl_export.cpp
     distributed.cpp
     checkpoint.cpp
     results_store.cpp

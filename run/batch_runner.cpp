@@ -69,14 +69,20 @@ std::uint64_t BatchRunner::declared_episodes() const {
 eval::Evaluation BatchRunner::evaluate(const eval::Scenario& scenario, const policies::Policy& policy,
                                        std::uint64_t episodes, const eval::EvaluatorOptions& options) {
   RunJournal journal;
+  bool all_stored = false;
   if (checkpoint_) {
     try {
-      journal = checkpoint_->journal(checkpoint_->begin_run(planned_run(scenario, policy, episodes, options.seed)));
+      const std::size_t position = checkpoint_->begin_run(planned_run(scenario, policy, episodes, options.seed));
+      all_stored = checkpoint_->records(position).size() == episodes;
+      journal = checkpoint_->journal(position);
     } catch (const CheckpointError& e) {
       throw BatchError(BatchError::Source::checkpoint, e.what());
     }
   }
+  all_read_back_ = all_read_back_ && all_stored;
   eval::Evaluation evaluation = evaluate_across_ranks(scenario, policy, episodes, options, std::move(journal));
+  // Nothing ran: no time was measured, and no rate can be given.
+  if (all_stored) evaluation.wall_seconds = 0.0;
   if (checkpoint_) {
     try {
       checkpoint_->sync();
@@ -89,10 +95,13 @@ eval::Evaluation BatchRunner::evaluate(const eval::Scenario& scenario, const pol
   return evaluation;
 }
 
-std::optional<std::int64_t> BatchRunner::record() {
+std::optional<BatchRunner::Recorded> BatchRunner::record() {
   if (!store_ || kept_.empty()) return std::nullopt;
   try {
-    return store_->record(describe_experiment(request_.command, request_.command_line), kept_);
+    if (all_read_back_) {
+      if (const std::int64_t same = store_->find_same(request_.command, kept_); same != 0) return Recorded{same, false};
+    }
+    return Recorded{store_->record(describe_experiment(request_.command, request_.command_line), kept_), true};
   } catch (const ResultsStoreError& e) {
     throw BatchError(BatchError::Source::store, e.what());
   }

@@ -85,10 +85,16 @@ class BatchRunner {
   // Runs made so far.
   std::size_t runs() const { return runs_made_; }
 
+  // What record() did.
+  struct Recorded {
+    std::int64_t experiment = 0;
+    // False for a rerun whose every episode came from the checkpoint when the store
+    // already held the same experiment: nothing was recorded, and `experiment` is that one.
+    bool added = true;
+  };
   // Records every run made so far as one experiment in the store, in one transaction;
-  // returns its id, or nothing without a store (or off rank 0, or with no run made).
-  // Throws BatchError.
-  std::optional<std::int64_t> record();
+  // nothing without a store (or off rank 0, or with no run made). Throws BatchError.
+  std::optional<Recorded> record();
   const std::filesystem::path& store_path() const { return request_.store; }
 
  private:
@@ -98,6 +104,7 @@ class BatchRunner {
   std::optional<Resumed> resumed_;
   std::vector<eval::Evaluation> kept_;  // for the store, only when there is one
   std::size_t runs_made_ = 0;
+  bool all_read_back_ = true;  // every episode of every run came from the checkpoint
 };
 
 }  // namespace olfsearch::run

@@ -125,7 +125,6 @@ class Checkpoint {
   CheckpointOptions options_;
   int fd_ = -1;
   std::vector<std::vector<eval::EpisodeRecord>> records_;
-  std::vector<std::vector<bool>> seen_;
   bool discarded_torn_line_ = false;
   std::chrono::steady_clock::time_point last_sync_;
   bool unsynced_ = false;

@@ -137,15 +137,15 @@ TEST(DistributedRun, ACheckpointOfOneProcessResumesOverTwoRanks) {
             0);
   std::string text = read_file(checkpoint);
   std::size_t end = 0;
-  for (int line = 0; line < 1 + 700; ++line) end = text.find('\n', end) + 1;
+  for (int line = 0; line < 2 + 700; ++line)  // the header, the run, 700 episodes end = text.find('\n', end) + 1;
   write_file(checkpoint, text.substr(0, end));
 
   const Result two = run(mpirun(2, run_args + outputs(dir, "two") + std::vector<std::string>{"--checkpoint", checkpoint}),
                          dir);
   ASSERT_EQ(two.status, 0) << two.err;
-  EXPECT_NE(two.err.find("700 of 2000 episodes done"), std::string::npos) << two.err;
+  EXPECT_NE(two.err.find("700 of 2000 episodes"), std::string::npos) << two.err;
   expect_same_results(dir, "one", "two");
-  EXPECT_EQ(count_lines(read_file(checkpoint)), 1 + 2000);
+  EXPECT_EQ(count_lines(read_file(checkpoint)), 2 + 2000);
 }
 
 TEST(DistributedRun, AnErrorOnRankZeroEndsTheJobWithStatus2) {

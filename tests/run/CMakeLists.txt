@@ -1,4 +1,5 @@
 # tests of run/ (one binary per source file under test)
+olfsearch_test(run_atomic_file_test SOURCES atomic_file_test.cpp DEPENDS olfsearch::run)
 olfsearch_test(run_checkpoint_test SOURCES checkpoint_test.cpp DEPENDS olfsearch::run)
 olfsearch_test(run_results_store_test SOURCES results_store_test.cpp DEPENDS olfsearch::run SQLite::SQLite3)
 olfsearch_test(run_distributed_test SOURCES distributed_test.cpp DEPENDS olfsearch::run)

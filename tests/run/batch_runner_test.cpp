@@ -95,12 +95,13 @@ TEST_F(BatchRunnerTest, EveryRunIsRecordedAsOneExperiment) {
   BatchRunner runner({.command = "compare", .store = store, .command_line = "olfsearch compare ..."});
   runner.evaluate(scenario_, *cone_, 60, options_);
   runner.evaluate(scenario_, *pruned_, 70, options_);
-  const std::optional<std::int64_t> id = runner.record();
-  ASSERT_TRUE(id.has_value());
+  const auto recorded = runner.record();
+  ASSERT_TRUE(recorded.has_value());
+  EXPECT_TRUE(recorded->added);
   const ResultsStore reader(store, ResultsStore::Access::read_only);
   const auto experiments = reader.experiments();
   ASSERT_EQ(experiments.size(), 1U);
-  EXPECT_EQ(experiments[0].id, *id);
+  EXPECT_EQ(experiments[0].id, recorded->experiment);
   EXPECT_EQ(experiments[0].info.command, "compare");
   EXPECT_EQ(experiments[0].info.command_line, "olfsearch compare ...");
   EXPECT_EQ(experiments[0].policies, (std::vector<std::string>{"cone", "pruned:p_c=0.05"}));

@@ -4,8 +4,8 @@
 evaluate and `reproduce --quick`, compared digest by digest with tests/data/outputs_unchanged.json.
 
 What is compared: every JSON output less the fields that measure time or name the machine
-and the run (wall_seconds, episodes_per_second, threads, ranks, the provenance keys,
-durations in notes), with
+and the run (wall_seconds, episodes_per_second, threads, ranks, the provenance keys), and
+the reproduction's notes and preamble (text for people, naming durations and source files), with
 its results unwrapped from the {..., "results": [...]} envelope when there is one; every CSV
 less its timing columns. Tables printed for people and the figures are not compared.
 
@@ -22,7 +22,7 @@ import sys
 import tempfile
 
 VOLATILE = {"wall_seconds", "episodes_per_second", "threads", "ranks", "olfsearch_version", "commit",
-            "command_line", "created", "host", "preamble"}
+            "command_line", "created", "host", "preamble", "notes"}
 # Durations inside the reproduction's notes ("..., 0.27 s", "took 0.057 minutes").
 DURATION = re.compile(r"\b[0-9]+(\.[0-9]+)?(e-?[0-9]+)? (s|minutes)\b")
 
