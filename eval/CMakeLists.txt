@@ -21,6 +21,11 @@ olfsearch_module(eval
     objective.cpp
     tuner.cpp
     tune_report.cpp
+    exact_path.cpp
+    exact_strategy.cpp
+    exact_law.cpp
+    exact_evaluator.cpp
+    exact_scaling.cpp
     reproduction_support.cpp
     reproduction_scaling.cpp
     reproduction_plume.cpp

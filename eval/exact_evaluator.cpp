@@ -1,0 +1,337 @@
+#include "eval/exact_evaluator.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace olfsearch::eval {
+
+namespace {
+
+// What has arrived at one vertex: m0 = P(reach), m1 = E[tau 1{reach}], m2 = E[tau^2 1{reach}].
+struct Mass {
+  long double m0 = 0.0L;
+  long double m1 = 0.0L;
+  long double m2 = 0.0L;
+};
+
+// An arrival-time pmf: p[i] = P(tau = lo + i, reach).
+struct Pmf {
+  long lo = 0;
+  std::vector<double> p;
+  long hi() const { return lo + static_cast<long>(p.size()) - 1; }
+};
+
+// The vertices of one row, x = -y .. y, allocated on first deposit.
+struct Row {
+  std::vector<Mass> mass;
+  std::vector<Pmf> pmf;
+};
+
+class Recursion {
+ public:
+  Recursion(const ExactStrategy& strategy, const plume::LatticeWorld& world, const ExactOptions& options)
+      : strategy_(strategy), world_(world), sampler_(world.sampler()), options_(options),
+        rows_(static_cast<std::size_t>(world.start().y)) {
+    const int y0 = world.start().y;
+    band_lo_.assign(static_cast<std::size_t>(y0) + 1, 1);
+    band_hi_.assign(static_cast<std::size_t>(y0) + 1, 0);
+    for (int y = 1; y <= y0; ++y) {
+      int lo = -y;
+      while (lo <= y && hit(lo, y) == 0.0) ++lo;
+      int hi = y;
+      while (hi >= lo && hit(hi, y) == 0.0) --hi;
+      band_lo_[static_cast<std::size_t>(y)] = lo;
+      band_hi_[static_cast<std::size_t>(y)] = hi;
+    }
+    law_.tmax = options.tmax;
+    if (pmf_on()) found_pmf_.assign(static_cast<std::size_t>(options.tmax) + 1, 0.0);
+  }
+
+  ExactLaw run() {
+    const auto began = std::chrono::steady_clock::now();
+    start();
+    for (int y = world_.start().y - 1; y >= 0; --y) {
+      Row& row = rows_[static_cast<std::size_t>(y)];
+      if (!row.mass.empty()) {
+        for (int x = -y; x <= y; ++x) process({x, y}, row, static_cast<std::size_t>(x + y));
+      }
+      release(row);
+    }
+    law_.found = found_.m0;
+    law_.time_sum = found_.m1;
+    law_.time_square_sum = found_.m2;
+    law_.pmf = std::move(found_pmf_);
+    law_.time_bound = strategy_.time_bound(world_.start().y) + 1;
+    law_.cost.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+    law_.cost.peak_megabytes = static_cast<double>(peak_bytes_) / 1e6;
+    return std::move(law_);
+  }
+
+ private:
+  bool pmf_on() const { return options_.tmax > 0; }
+  double hit(int x, int y) const { return sampler_.hit_probability(plume::Offset{x, y, 0}); }
+
+  // The first contact at r0: its direction from the sampler's law, its vertex reached at t = 1.
+  void start() {
+    const plume::Site r0 = world_.start();
+    const Mass unit{1.0L, 0.0L, 0.0L};
+    Pmf delta;
+    delta.p = {1.0};
+    const auto w = direction_weights(r0.x, r0.y);
+    for (int dx = -1; dx <= 1; ++dx) {
+      if (w[dx + 1] > 0) deposit({r0.x - dx, r0.y - 1}, w[dx + 1], unit, pmf_on() ? &delta : nullptr, 1);
+    }
+  }
+
+  // P(dx | hit at (x, y)) as the sampler draws it: p_dx P_{y-1}(x - dx), normalised.
+  std::array<long double, 3> direction_weights(int x, int y) const {
+    const plume::PlumeParams& p = sampler_.params();
+    const plume::LatticeLaw& law = sampler_.law();
+    std::array<long double, 3> w{static_cast<long double>(p.p_left) * law(y - 1, x + 1),
+                                 static_cast<long double>(p.p_stay) * law(y - 1, x),
+                                 static_cast<long double>(p.p_right) * law(y - 1, x - 1)};
+    const long double total = w[0] + w[1] + w[2];
+    for (long double& v : w) v = total > 0 ? v / total : 0.0L;
+    return w;
+  }
+
+  // Adds `weight` times what arrived at a vertex, delayed by `shift` steps, to vertex v.
+  void deposit(plume::Site v, long double weight, const Mass& from, const Pmf* from_pmf, long shift) {
+    Row& row = rows_[static_cast<std::size_t>(v.y)];
+    if (row.mass.empty()) allocate(row, v.y);
+    const auto i = static_cast<std::size_t>(v.x + v.y);
+    add(row.mass[i], weight, from, shift);
+    if (from_pmf != nullptr) add_shifted(row.pmf[i], *from_pmf, weight, shift);
+  }
+
+  static void add(Mass& to, long double weight, const Mass& from, long shift) {
+    const long double s = shift;
+    to.m0 += weight * from.m0;
+    to.m1 += weight * (from.m1 + s * from.m0);
+    to.m2 += weight * (from.m2 + 2 * s * from.m1 + s * s * from.m0);
+  }
+
+  // to(t) += weight * from(t - shift) for t <= tmax.
+  void add_shifted(Pmf& to, const Pmf& from, long double weight, long shift) {
+    if (from.p.empty()) return;
+    const long first = from.lo + shift;
+    const long last = std::min(from.hi() + shift, options_.tmax);
+    if (first > last) return;
+    extend(to, first, last);
+    const double w = static_cast<double>(weight);
+    double* out = to.p.data() + (first - to.lo);
+    const double* in = from.p.data();
+    const long n = last - first + 1;
+    for (long j = 0; j < n; ++j) out[j] += w * in[j];
+  }
+
+  void extend(Pmf& pmf, long first, long last) {
+    if (pmf.p.empty()) {
+      pmf.lo = first;
+      pmf.p.assign(static_cast<std::size_t>(last - first + 1), 0.0);
+      track(static_cast<long>(pmf.p.size()) * 8);
+      return;
+    }
+    const long lo = std::min(pmf.lo, first);
+    const long hi = std::max(pmf.hi(), last);
+    if (lo == pmf.lo && hi == pmf.hi()) return;
+    const long before = static_cast<long>(pmf.p.size());
+    if (lo == pmf.lo) {
+      pmf.p.resize(static_cast<std::size_t>(hi - lo + 1), 0.0);
+    } else {
+      std::vector<double> grown(static_cast<std::size_t>(hi - lo + 1), 0.0);
+      std::copy(pmf.p.begin(), pmf.p.end(), grown.begin() + (pmf.lo - lo));
+      pmf.p = std::move(grown);
+      pmf.lo = lo;
+    }
+    track((static_cast<long>(pmf.p.size()) - before) * 8);
+  }
+
+  void allocate(Row& row, int y) {
+    const auto width = static_cast<std::size_t>(2 * y + 1);
+    row.mass.assign(width, Mass{});
+    if (pmf_on()) row.pmf.assign(width, Pmf{});
+    ++live_rows_;
+    law_.cost.peak_rows = std::max(law_.cost.peak_rows, live_rows_);
+    track(static_cast<long>(width * (sizeof(Mass) + (pmf_on() ? sizeof(Pmf) : 0))));
+  }
+
+  void release(Row& row) {
+    if (row.mass.empty()) return;
+    long bytes = static_cast<long>(row.mass.size() * sizeof(Mass) + row.pmf.size() * sizeof(Pmf));
+    for (const Pmf& p : row.pmf) bytes += static_cast<long>(p.p.size()) * 8;
+    row = Row{};
+    --live_rows_;
+    bytes_ -= bytes;
+  }
+
+  void track(long bytes) {
+    bytes_ += bytes;
+    peak_bytes_ = std::max(peak_bytes_, bytes_);
+  }
+
+  void process(plume::Site v, Row& row, std::size_t i) {
+    const Mass m = row.mass[i];
+    if (!(m.m0 > 0)) return;
+    const Pmf* pmf = pmf_on() ? &row.pmf[i] : nullptr;
+    if (strategy_.kind == ExactStrategyKind::passive) return process_passive(v, m, pmf);
+    if (m.m0 < options_.cut) {
+      law_.unresolved += m.m0;
+      law_.pmf_unresolved += m.m0;
+      ++law_.cost.dropped_vertices;
+      return;
+    }
+    ++law_.cost.vertices;
+    SweepPathWalker walk(v, strategy_.span);
+    long double survival = 1.0L;
+    while (const std::optional<PathLeg> leg = walk.next()) {
+      if (leg->y < 1) continue;  // no patch is ever detected in the source's row
+      const auto y = static_cast<std::size_t>(leg->y);
+      const int lo = std::max(std::min(leg->x_first, leg->x_last()), band_lo_[y]);
+      const int hi = std::min(std::max(leg->x_first, leg->x_last()), band_hi_[y]);
+      if (lo > hi) continue;  // a run of sites where no hit is possible: its time is in the offsets
+      const int step = leg->dir >= 0 ? 1 : -1;
+      for (int x = step > 0 ? lo : hi; step > 0 ? x <= hi : x >= lo; x += step) {
+        const double h = hit(x, leg->y);
+        if (h == 0.0) continue;
+        ++law_.cost.contact_sites;
+        const long double contact = survival * h;
+        const auto w = direction_weights(x, leg->y);
+        const long shift = leg->offset_at(x) + 1;
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (w[dx + 1] > 0) deposit({x - dx, leg->y - 1}, contact * w[dx + 1], m, pmf, shift);
+        }
+        survival *= 1.0L - h;
+        if (m.m0 * survival < options_.cut) {
+          law_.unresolved += m.m0 * survival;
+          law_.pmf_unresolved += m.m0 * survival;
+          return;
+        }
+      }
+    }
+    if (walk.end() == PathEnd::source) {
+      add(found_, survival, m, walk.source_offset());
+      if (pmf) add_found(*pmf, survival, walk.source_offset());
+    } else {
+      law_.missed += m.m0 * survival;
+    }
+  }
+
+  void add_found(const Pmf& pmf, long double weight, long shift) {
+    for (std::size_t j = 0; j < pmf.p.size(); ++j) {
+      const long t = pmf.lo + static_cast<long>(j) + shift;
+      if (t > options_.tmax) break;
+      found_pmf_[static_cast<std::size_t>(t)] += static_cast<double>(weight) * pmf.p[j];
+    }
+  }
+
+  // Passive at v: it waits G steps, G geometric with P(G = g) = (1 - h)^(g - 1) h, then
+  // steps to v - (dx, 1). A vertex with h = 0 other than the source waits forever: a miss.
+  void process_passive(plume::Site v, const Mass& m, const Pmf* pmf) {
+    ++law_.cost.vertices;
+    if (v.x == 0 && v.y == 0) {
+      add(found_, 1.0L, m, 0);
+      if (pmf) add_found(*pmf, 1.0L, 0);
+      return;
+    }
+    const double h = hit(v.x, v.y);
+    if (h == 0.0) {
+      law_.missed += m.m0;
+      return;
+    }
+    ++law_.cost.contact_sites;
+    const long double hl = h;
+    const long double wait = 1.0L / hl;
+    const long double wait_square = (2.0L - hl) / (hl * hl);
+    const Mass after{m.m0, m.m1 + m.m0 * wait, m.m2 + 2 * m.m1 * wait + m.m0 * wait_square};
+    const auto w = direction_weights(v.x, v.y);
+    Pmf waited;
+    const bool keep_pmf = pmf != nullptr && !pmf->p.empty() && m.m0 >= options_.cut;
+    if (pmf != nullptr && !keep_pmf && m.m0 > 0) law_.pmf_unresolved += m.m0;
+    if (keep_pmf && pmf->lo + 1 <= options_.tmax) {
+      // g(t) = (1 - h) g(t - 1) + h pmf(t - 1): the pmf convolved with the wait.
+      waited.lo = pmf->lo + 1;
+      waited.p.assign(static_cast<std::size_t>(options_.tmax - waited.lo + 1), 0.0);
+      double g = 0.0;
+      for (std::size_t j = 0; j < waited.p.size(); ++j) {
+        const double in = j < pmf->p.size() ? pmf->p[j] : 0.0;
+        g = (1.0 - h) * g + h * in;
+        waited.p[j] = g;
+      }
+    }
+    for (int dx = -1; dx <= 1; ++dx) {
+      if (!(w[dx + 1] > 0)) continue;
+      Row& row = rows_[static_cast<std::size_t>(v.y - 1)];
+      if (row.mass.empty()) allocate(row, v.y - 1);
+      const auto i = static_cast<std::size_t>(v.x - dx + v.y - 1);
+      add(row.mass[i], w[dx + 1], after, 0);
+      if (keep_pmf) add_shifted(row.pmf[i], waited, w[dx + 1], 0);
+    }
+  }
+
+  const ExactStrategy& strategy_;
+  const plume::LatticeWorld& world_;
+  const plume::ExactSampler& sampler_;
+  ExactOptions options_;
+  std::vector<Row> rows_;
+  std::vector<int> band_lo_;
+  std::vector<int> band_hi_;
+  Mass found_;
+  std::vector<double> found_pmf_;
+  ExactLaw law_;
+  long live_rows_ = 0;
+  long bytes_ = 0;
+  long peak_bytes_ = 0;
+};
+
+}  // namespace
+
+void ExactOptions::validate() const {
+  if (tmax < 0) throw std::invalid_argument("the exact pmf's horizon tmax must be >= 0, got " + std::to_string(tmax));
+  if (!(cut >= 0 && cut < 1)) {
+    throw std::invalid_argument("the exact evaluator's cut must lie in [0, 1), got " +
+                                std::to_string(static_cast<double>(cut)));
+  }
+}
+
+ExactLaw exact_law(const policies::Policy& policy, const plume::LatticeWorld& world, const ExactOptions& options) {
+  options.validate();
+  const ExactStrategy strategy = exact_strategy(policy, world);
+  ExactLaw law = Recursion(strategy, world, options).run();
+  law.policy = strategy.spec;
+  law.start = world.start();
+  law.wind = world.params();
+  law.cut = options.cut;
+  return law;
+}
+
+ExactLaw exact_law(const policies::Policy& policy, const plume::PlumeParams& wind, plume::Site start,
+                   const ExactOptions& options) {
+  const plume::LatticeWorld world(wind, start);
+  return exact_law(policy, world, options);
+}
+
+ExactLaw exact_law_with_pmf(const policies::Policy& policy, const plume::LatticeWorld& world, long double cut) {
+  ExactOptions options;
+  options.cut = cut;
+  const ExactLaw moments = exact_law(policy, world, options);
+  options.tmax = default_tmax(moments);
+  ExactLaw law = exact_law(policy, world, options);
+  law.cost.seconds += moments.cost.seconds;
+  return law;
+}
+
+long default_tmax(const ExactLaw& moments) {
+  const double mean = moments.mean();
+  const double sd = moments.std();
+  if (!std::isfinite(mean)) return 1000;
+  return static_cast<long>(std::ceil(std::max(mean + 12.0 * sd, 4.0 * mean))) + 10;
+}
+
+}  // namespace olfsearch::eval
