@@ -9,7 +9,9 @@
 
 #include "cli/batch_recorder.hpp"
 #include "cli/command.hpp"
+#include "cli/exact_options.hpp"
 #include "cli/options.hpp"
+#include "eval/exact_scaling.hpp"
 #include "eval/reproduction_scaling.hpp"
 #include "policies/registry.hpp"
 
@@ -25,6 +27,9 @@ struct ScalingCommandOptions {
   std::string likelihood = "gauss";
   std::string wind;
   BatchOptions batch;
+  // --exact: the exact laws (eval/exact_scaling.hpp) instead of episodes.
+  bool exact = false;
+  ExactLatticeOptions exact_options;
 };
 
 std::vector<int> parse_y0_list(const std::string& text) {
@@ -57,7 +62,40 @@ eval::ScalingOptions scaling_options(const ScalingCommandOptions& o) {
   return s;
 }
 
+void run_exact_scaling(const ScalingCommandOptions& o) {
+  const auto policy = policies::builtin_registry().create(o.policy);
+  ExactLatticeOptions lattice = o.exact_options;
+  lattice.wind = o.wind;
+  const ExactRun run = lattice.resolve();
+  eval::ExactScalingOptions options;
+  options.y0 = parse_y0_list(o.y0);
+  options.x0 = static_cast<int>(parse_integer(o.x0, "--x0", -10'000'000, 10'000'000));
+  options.wind = run.wind;
+  options.exact = run.options;
+  options.auto_tmax = run.auto_tmax;
+  try {
+    options.validate();
+    (void)eval::exact_strategy(*policy, plume::LatticeWorld(options.wind, {options.x0, options.y0.front()}));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  const auto json = open_output(o.batch.json, "--json");
+  const auto csv = open_output(o.batch.csv, "--csv");
+  std::cout << policies::to_spec(*policy) << " at y0 = " << o.y0 << " (x0 = " << options.x0 << "), exact\n";
+  const eval::ExactScalingResult result = eval::exact_scaling_study(options, *policy);
+  eval::print_exact_scaling_table(std::cout, result);
+  if (json) {
+    *json << eval::to_json(result).dump(2) << "\n";
+    close_output(*json, o.batch.json);
+  }
+  if (csv) {
+    eval::write_exact_scaling_csv(*csv, result);
+    close_output(*csv, o.batch.csv);
+  }
+}
+
 void run_scaling(const ScalingCommandOptions& o) {
+  if (o.exact) return run_exact_scaling(o);
   const auto policy = policies::builtin_registry().create(o.policy);
   const eval::ScalingOptions options = scaling_options(o);
   const eval::EvaluatorOptions evaluator = o.batch.evaluator_options(policy->name());
@@ -118,6 +156,10 @@ void add_scaling_command(CLI::App& app) {
       "to FILE");
   command->get_option("--csv")->description(
       "Write one row per y0 (docs/plots/README.md's scaling.csv: median with its interval, mean, fitted t_s) to FILE");
+  command->add_flag("--exact", options->exact,
+                    "Exact laws by dynamic programming instead of episodes (cone, pruned, passive): local exponents "
+                    "between successive y0 without sampling error; --episodes, --seed and --likelihood do not apply");
+  add_exact_lattice_options(*command, options->exact_options, false);
   command->callback([options] { run_scaling(*options); });
 }
 

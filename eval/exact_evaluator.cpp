@@ -27,6 +27,26 @@ struct Pmf {
   long hi() const { return lo + static_cast<long>(p.size()) - 1; }
 };
 
+// The contact law of one row's sites: hit probability and P(dx | hit), dx = -1, 0, +1.
+struct SiteLaw {
+  double h = 0.0;
+  std::array<double, 3> w{};
+};
+
+struct RowLaw {
+  int possible_lo = 1;  // sites with a nonzero hit probability
+  int possible_hi = 0;
+  int lo = 1;           // those at or above the floor, whose contacts are followed
+  int hi = 0;
+  std::vector<SiteLaw> sites;  // x = lo .. hi
+};
+
+long overlap(int a_lo, int a_hi, int b_lo, int b_hi) {
+  const int lo = std::max(a_lo, b_lo);
+  const int hi = std::min(a_hi, b_hi);
+  return hi >= lo ? hi - lo + 1 : 0;
+}
+
 // The vertices of one row, x = -y .. y, allocated on first deposit.
 struct Row {
   std::vector<Mass> mass;
@@ -39,15 +59,25 @@ class Recursion {
       : strategy_(strategy), world_(world), sampler_(world.sampler()), options_(options),
         rows_(static_cast<std::size_t>(world.start().y)) {
     const int y0 = world.start().y;
-    band_lo_.assign(static_cast<std::size_t>(y0) + 1, 1);
-    band_hi_.assign(static_cast<std::size_t>(y0) + 1, 0);
+    rows_law_.resize(static_cast<std::size_t>(y0) + 1);
     for (int y = 1; y <= y0; ++y) {
-      int lo = -y;
-      while (lo <= y && hit(lo, y) == 0.0) ++lo;
-      int hi = y;
-      while (hi >= lo && hit(hi, y) == 0.0) --hi;
-      band_lo_[static_cast<std::size_t>(y)] = lo;
-      band_hi_[static_cast<std::size_t>(y)] = hi;
+      // The sites where a hit is possible at all (nonzero in the sampler's table), and
+      // within them those at or above the floor, where the contacts are followed. Both
+      // are intervals: P_y(x) is log-concave in x.
+      RowLaw& r = rows_law_[static_cast<std::size_t>(y)];
+      r.possible_lo = -y;
+      while (r.possible_lo <= y && hit(r.possible_lo, y) == 0.0) ++r.possible_lo;
+      r.possible_hi = y;
+      while (r.possible_hi >= r.possible_lo && hit(r.possible_hi, y) == 0.0) --r.possible_hi;
+      const double floor = strategy.kind == ExactStrategyKind::sweep ? options.hit_floor : 0.0;
+      r.lo = r.possible_lo;
+      while (r.lo <= r.possible_hi && hit(r.lo, y) < floor) ++r.lo;
+      r.hi = r.possible_hi;
+      while (r.hi >= r.lo && hit(r.hi, y) < floor) --r.hi;
+      for (int x = r.lo; x <= r.hi; ++x) {
+        const auto w = direction_weights(x, y);
+        r.sites.push_back({hit(x, y), {static_cast<double>(w[0]), static_cast<double>(w[1]), static_cast<double>(w[2])}});
+      }
     }
     law_.tmax = options.tmax;
     if (pmf_on()) found_pmf_.assign(static_cast<std::size_t>(options.tmax) + 1, 0.0);
@@ -192,22 +222,28 @@ class Recursion {
     long double survival = 1.0L;
     while (const std::optional<PathLeg> leg = walk.next()) {
       if (leg->y < 1) continue;  // no patch is ever detected in the source's row
-      const auto y = static_cast<std::size_t>(leg->y);
-      const int lo = std::max(std::min(leg->x_first, leg->x_last()), band_lo_[y]);
-      const int hi = std::min(std::max(leg->x_first, leg->x_last()), band_hi_[y]);
-      if (lo > hi) continue;  // a run of sites where no hit is possible: its time is in the offsets
+      const RowLaw& r = rows_law_[static_cast<std::size_t>(leg->y)];
+      const int leg_lo = std::min(leg->x_first, leg->x_last());
+      const int leg_hi = std::max(leg->x_first, leg->x_last());
+      // Sites below the floor are passed as if no hit could happen there; each could
+      // have had one with probability below the floor (union bound).
+      const long below_floor =
+          overlap(leg_lo, leg_hi, r.possible_lo, r.possible_hi) - overlap(leg_lo, leg_hi, r.lo, r.hi);
+      if (below_floor > 0) law_.skipped += m.m0 * survival * options_.hit_floor * below_floor;
+      const int lo = std::max(leg_lo, r.lo);
+      const int hi = std::min(leg_hi, r.hi);
+      if (lo > hi) continue;  // a run of sites without a followed contact: its time is in the offsets
       const int step = leg->dir >= 0 ? 1 : -1;
       for (int x = step > 0 ? lo : hi; step > 0 ? x <= hi : x >= lo; x += step) {
-        const double h = hit(x, leg->y);
-        if (h == 0.0) continue;
+        const SiteLaw& site = r.sites[static_cast<std::size_t>(x - r.lo)];
+        if (site.h == 0.0) continue;
         ++law_.cost.contact_sites;
-        const long double contact = survival * h;
-        const auto w = direction_weights(x, leg->y);
+        const long double contact = survival * site.h;
         const long shift = leg->offset_at(x) + 1;
         for (int dx = -1; dx <= 1; ++dx) {
-          if (w[dx + 1] > 0) deposit({x - dx, leg->y - 1}, contact * w[dx + 1], m, pmf, shift);
+          if (site.w[dx + 1] > 0) deposit({x - dx, leg->y - 1}, contact * site.w[dx + 1], m, pmf, shift);
         }
-        survival *= 1.0L - h;
+        survival *= 1.0L - site.h;
         if (m.m0 * survival < options_.cut) {
           law_.unresolved += m.m0 * survival;
           law_.pmf_unresolved += m.m0 * survival;
@@ -280,8 +316,7 @@ class Recursion {
   const plume::ExactSampler& sampler_;
   ExactOptions options_;
   std::vector<Row> rows_;
-  std::vector<int> band_lo_;
-  std::vector<int> band_hi_;
+  std::vector<RowLaw> rows_law_;
   Mass found_;
   std::vector<double> found_pmf_;
   ExactLaw law_;
@@ -294,6 +329,9 @@ class Recursion {
 
 void ExactOptions::validate() const {
   if (tmax < 0) throw std::invalid_argument("the exact pmf's horizon tmax must be >= 0, got " + std::to_string(tmax));
+  if (!(hit_floor >= 0 && hit_floor < 1)) {
+    throw std::invalid_argument("the exact evaluator's hit floor must lie in [0, 1), got " + std::to_string(hit_floor));
+  }
   if (!(cut >= 0 && cut < 1)) {
     throw std::invalid_argument("the exact evaluator's cut must lie in [0, 1), got " +
                                 std::to_string(static_cast<double>(cut)));
@@ -308,6 +346,7 @@ ExactLaw exact_law(const policies::Policy& policy, const plume::LatticeWorld& wo
   law.start = world.start();
   law.wind = world.params();
   law.cut = options.cut;
+  law.hit_floor = strategy.kind == ExactStrategyKind::sweep ? options.hit_floor : 0.0;
   return law;
 }
 

@@ -24,6 +24,11 @@
 //   - sites whose hit probability is 0 in the sampler's table (P_y(x)(1 - q)^y below the
 //     smallest normal double, where the sampler itself can never draw a hit) are skipped
 //     a whole run at a time, their time added in closed form (legs of the path): exact;
+//   - sweeps: a site whose hit probability lies below `hit_floor` is passed as if no hit
+//     could happen there, in the same closed-form runs; what that ignores is at most
+//     (mass on the path) x hit_floor per such site, summed into ExactLaw::skipped, a
+//     two-sided bound (eval/exact_law.hpp). It narrows the rows to follow from ~60 sqrt(y)
+//     sites to ~16 sqrt(y) at the default 1e-20;
 //   - a vertex reached with mass below `cut` is dropped, and so is what remains of a path
 //     once its mass falls below `cut`; every dropped piece is added to ExactLaw::unresolved,
 //     which then bounds every reported number (eval/exact_law.hpp). Passive keeps its
@@ -54,8 +59,12 @@ struct ExactOptions {
   long tmax = 0;
   // Pieces of mass below this are dropped (see above); 0 drops nothing.
   long double cut = 1e-15L;
+  // Sweeps only: contacts at sites whose hit probability is below this are not followed
+  // (the site is passed as a miss); the union bound of what that ignores is
+  // ExactLaw::skipped. 0 follows every possible contact.
+  double hit_floor = 1e-20;
 
-  // Throws std::invalid_argument for tmax < 0 or a cut outside [0, 1).
+  // Throws std::invalid_argument for tmax < 0, or a cut or floor outside [0, 1).
   void validate() const;
 };
 

@@ -37,13 +37,15 @@ double ExactLaw::std() const {
 }
 
 double ExactLaw::mean_lower() const {
-  return found > 0 ? static_cast<double>(time_sum / (found + unresolved)) : kNaN;
+  if (!(found > 0)) return kNaN;
+  const long double sum = skipped > 0 ? std::max(time_sum - skipped * time_bound, 0.0L) : time_sum;
+  return static_cast<double>(sum / (found + unresolved + skipped));
 }
 
 double ExactLaw::mean_upper() const {
-  if (!(found > 0)) return kNaN;
-  if (unresolved == 0) return mean();
-  return static_cast<double>((time_sum + unresolved * time_bound) / found);
+  if (!(found > skipped)) return kNaN;
+  if (unresolved == 0 && skipped == 0) return mean();
+  return static_cast<double>((time_sum + (unresolved + skipped) * time_bound) / (found - skipped));
 }
 
 long double ExactLaw::pmf_mass() const {
@@ -80,7 +82,7 @@ double ExactLaw::smooth_quantile(double q) const {
 bool ExactLaw::quantile_is_exact(double q) const {
   const double t = quantile(q);
   if (!std::isfinite(t)) return false;
-  const long double slack = pmf_unresolved / found;
+  const long double slack = (pmf_unresolved + skipped) / found;
   const long double below = t >= 1 ? static_cast<long double>(cdf(static_cast<long>(t) - 1)) : 0.0L;
   const long double at = cdf(static_cast<long>(t));
   return below + slack < q && at - slack >= q;
@@ -111,7 +113,7 @@ nlohmann::json to_json(const ExactLaw& law) {
     pdf = {{"bin_edges", edges}, {"mass", mass}, {"density", density}};
   }
   const auto tail_bound = [&](long double sum, long double scale) {
-    return law.unresolved == 0 ? sum : sum + law.unresolved * scale;
+    return law.unresolved == 0 && law.skipped == 0 ? sum : sum + (law.unresolved + law.skipped) * scale;
   };
   return {
       {"method", "exact"},
@@ -124,6 +126,8 @@ nlohmann::json to_json(const ExactLaw& law) {
       {"unresolved", static_cast<double>(law.unresolved)},
       {"pmf_unresolved", static_cast<double>(law.pmf_unresolved)},
       {"cut", static_cast<double>(law.cut)},
+      {"skipped", static_cast<double>(law.skipped)},
+      {"hit_floor", law.hit_floor},
       {"search_time",
        {{"mean", number(law.mean())},
         {"mean_bounds", {number(law.mean_lower()), number(law.mean_upper())}},

@@ -15,6 +15,14 @@
 //   with time_bound^2; mean_bounds() turns these into bounds on E[T | found];
 //   the CDF of T given found moves by at most U / found, so a quantile is exact unless
 //   the CDF passes within that of its level (quantile_is_exact()).
+// What the hit floor leaves out (sweeps): contacts at sites whose hit probability lies
+// below the floor are not followed. The computed law is then that of a search which
+// ignores them; it differs from the true one only on the event that such a contact
+// happens, of probability at most `skipped` = S (a union bound summed along the paths).
+// So every probability above may also be up to S too high or too low, and E[T^n 1{found}]
+// off by S time_bound^n either way: with both, each lies in [value - S, value + U + S]
+// (times time_bound^n for the moments). mean_lower/upper include it; the defaults keep
+// U and S below 1e-12 at every start of docs/reproduction.md.
 
 #include <limits>
 #include <string>
@@ -42,6 +50,7 @@ struct ExactLaw {
   plume::Site start;
   plume::PlumeParams wind;
   long double cut = 0.0L;
+  double hit_floor = 0.0;
 
   long double found = 0.0L;       // P(found)
   long double missed = 0.0L;      // P(miss): gave up, stranded, or waiting forever
@@ -49,6 +58,7 @@ struct ExactLaw {
   // Mass whose pmf was dropped (>= unresolved; passive keeps the moments of what it drops
   // from the pmf): every pmf entry lies within this of the truth.
   long double pmf_unresolved = 0.0L;
+  long double skipped = 0.0L;  // S: contacts ignored below the hit floor (union bound)
   long double time_sum = 0.0L;         // E[T 1{found}]
   long double time_square_sum = 0.0L;  // E[T^2 1{found}]
   // The largest search time any dropped piece could have had (infinite for passive).
