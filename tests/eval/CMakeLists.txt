@@ -18,3 +18,7 @@ foreach(unit statistics episode evaluator scenario records_csv report)
 endforeach()
 # The paper's comparison of passive and cone from (0, 50) and (10, 50), 1000 episodes each.
 olfsearch_test(eval_policy_comparison_test SOURCES policy_comparison_test.cpp DEPENDS olfsearch::eval olfsearch_test_support)
+# The exact evaluator: its paths against the policies, its law against brute-force
+# enumeration of every contact pattern and against Monte Carlo of the evaluator.
+olfsearch_test(eval_exact_path_test SOURCES exact_path_test.cpp DEPENDS olfsearch::eval)
+olfsearch_test(eval_exact_evaluator_test SOURCES exact_evaluator_test.cpp DEPENDS olfsearch::eval olfsearch_test_support)
