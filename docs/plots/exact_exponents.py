@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
 """The exact local exponents of the typical search time against y0 (docs/reproduction.md).
 
-Reads the CSV files of `olfsearch scaling --exact --csv FILE` (one per policy) and draws
+Reads the CSV files of `olfsearch scaling --exact --csv FILE` (one or more per policy,
+joined by '+', e.g. runs over y0 = 25..200 and 400 made separately) and draws
 the local exponents k(y0) = d ln E[T | found] / d ln y0 between successive y0 (solid) and
 those of the median (dashed), at the geometric midpoint of each pair, on a log y0 axis,
 with the paper's 5/4 (cone) and 7/6 (pruned) drawn.
 
-usage: exact_exponents.py OUT.png LABEL=FILE.csv [LABEL=FILE.csv ...]
+usage: exact_exponents.py OUT.png LABEL=FILE.csv[+FILE.csv...] [LABEL=...]
 """
 import csv
 import math
@@ -18,15 +19,24 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def read(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    y0 = [int(r["y0"]) for r in rows]
+def read(paths):
+    rows = {}
+    for path in paths.split("+"):
+        with open(path, newline="") as f:
+            for r in csv.DictReader(f):
+                rows[int(r["y0"])] = r
+    y0 = sorted(rows)
+
+    def value(r, key):
+        return float(r[key]) if r.get(key) else math.nan
+
     out = {"mid": [], "mean": [], "median": []}
-    for i in range(1, len(rows)):
-        out["mid"].append(math.sqrt(y0[i - 1] * y0[i]))
-        out["mean"].append(float(rows[i]["local_mean"]) if rows[i]["local_mean"] else math.nan)
-        out["median"].append(float(rows[i]["local_median"]) if rows[i]["local_median"] else math.nan)
+    for a, b in zip(y0, y0[1:]):
+        out["mid"].append(math.sqrt(a * b))
+        for key in ("mean", "median"):
+            va, vb = value(rows[a], key), value(rows[b], key)
+            ok = va > 0 and vb > 0
+            out[key].append(math.log(vb / va) / math.log(b / a) if ok else math.nan)
     return out
 
 
