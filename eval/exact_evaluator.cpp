@@ -370,7 +370,10 @@ long default_tmax(const ExactLaw& moments) {
   const double mean = moments.mean();
   const double sd = moments.std();
   if (!std::isfinite(mean)) return 1000;
-  return static_cast<long>(std::ceil(std::max(mean + 12.0 * sd, 4.0 * mean))) + 10;
+  // Passive's law has a variance dominated by astronomically long waits at sites of tiny
+  // hit probability (its std exceeds 10^11 steps from (0, 200)), so the horizon is capped
+  // at 40 means; the mass beyond it is reported (ExactLaw::beyond_tmax).
+  return static_cast<long>(std::ceil(std::min(std::max(mean + 12.0 * sd, 4.0 * mean), 40.0 * mean))) + 10;
 }
 
 }  // namespace olfsearch::eval

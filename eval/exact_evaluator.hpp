@@ -82,7 +82,7 @@ ExactLaw exact_law_with_pmf(const policies::Policy& policy, const plume::Lattice
                             long double cut = ExactOptions{}.cut);
 
 // A pmf horizon that holds all but a sliver of the law: mean + 12 std of T given found,
-// from a law's moments, at least 4 mean (for heavy tails the std alone can be small).
+// from a law's moments, at least 4 means and at most 40 (passive's std can be huge).
 long default_tmax(const ExactLaw& moments);
 
 }  // namespace olfsearch::eval

@@ -22,7 +22,7 @@
 // So every probability above may also be up to S too high or too low, and E[T^n 1{found}]
 // off by S time_bound^n either way: with both, each lies in [value - S, value + U + S]
 // (times time_bound^n for the moments). mean_lower/upper include it; the defaults keep
-// U and S below 1e-12 at every start of docs/reproduction.md.
+// U and S below 1e-10 at every start of docs/reproduction.md.
 
 #include <limits>
 #include <string>
