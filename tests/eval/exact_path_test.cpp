@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -96,12 +98,62 @@ TEST(ExactPath, PrunedPathIsThePrunedPolicysOwnForSeveralThresholds) {
   }
 }
 
-TEST(ExactPath, PrunedPathFollowsADriftingRegionWithItsCrosswindWalks) {
+TEST(ExactPath, PrunedPathFollowsADriftingRegion) {
   plume::PlumeParams drift;
   drift.p_left = 0.1;
   drift.p_stay = 0.3;
   drift.p_right = 0.6;
   for (const char* spec : {"pruned:p_c=0.01", "pruned:p_c=0.1", "cone"}) expect_same_paths(spec, drift);
+}
+
+// RowSweep itself under spans that jump by several columns from row to row, so that the
+// searcher must walk crosswind to the next row's near end before sweeping it (the case
+// the policies' regions reach only rarely): the walker's legs are RowSweep's steps.
+TEST(ExactPath, WalkerFollowsRowSweepThroughCrosswindWalksToAFarNearEnd) {
+  const SweepSpan jumping = [](plume::Site p, int k) {
+    // Narrow odd rows and full even ones: a wide row starts with the searcher in its
+    // middle, so it walks to the nearer end and sweeps back past where it entered.
+    if (k > 9) return policies::RowSpan{};  // ends like pruned: the sweep gives up
+    if (k % 2 == 1) return policies::RowSpan{p.x, p.x + 1};
+    return policies::RowSpan{p.x - k, p.x + k};
+  };
+  long walks = 0;
+  for (int y = 0; y <= 14; ++y) {
+    for (int x = -y; x <= y; ++x) {
+      const plume::Site vertex{x, y};
+      const Path mine = walked(vertex, jumping);
+      policies::RowSweep sweep;
+      sweep.restart(vertex);
+      plume::Site position{x, y + 1};
+      Path theirs;
+      while (true) {
+        const auto step = sweep.next(position, [&](int k) { return jumping(vertex, k); });
+        if (!step) {
+          theirs.end = PathEnd::gave_up;
+          break;
+        }
+        position = position + *step;
+        if (position.y < 0) {
+          theirs.end = PathEnd::stranded;
+          break;
+        }
+        theirs.sites.push_back(position);
+        if (position == plume::Site{0, 0}) {
+          theirs.end = PathEnd::source;
+          break;
+        }
+      }
+      ASSERT_EQ(mine.end, theirs.end) << "vertex (" << x << ", " << y << ")";
+      ASSERT_EQ(mine.sites, theirs.sites) << "vertex (" << x << ", " << y << ")";
+      // A walk to a near end that lies away from the entry, then the sweep back past the
+      // entry: the direction reverses within one row.
+      for (std::size_t i = 2; i < mine.sites.size(); ++i) {
+        const plume::Site a = mine.sites[i - 2], b = mine.sites[i - 1], c = mine.sites[i];
+        if (a.y == b.y && b.y == c.y && (b.x - a.x) * (c.x - b.x) < 0) ++walks;
+      }
+    }
+  }
+  EXPECT_GT(walks, 0) << "the spans must force crosswind walks, or this test checks nothing new";
 }
 
 TEST(ExactPath, ConePathReachesTheSourceAtTheOffsetOfItsRowSweeps) {
