@@ -10,5 +10,10 @@ olfsearch_module(eval
     evaluator.cpp
     run_config.cpp
     progress.cpp
+    exact_path.cpp
+    exact_strategy.cpp
+    exact_law.cpp
+    exact_evaluator.cpp
+    exact_scaling.cpp
   DEPENDS
     olfsearch::policies nlohmann_json::nlohmann_json Threads::Threads)
