@@ -32,6 +32,7 @@ add_subdirectory(plume)
 add_subdirectory(inference)
 add_subdirectory(policies)
 add_subdirectory(eval)
+add_subdirectory(solve)
 add_subdirectory(cli)
 
 if(OLFSEARCH_BUILD_TESTS)

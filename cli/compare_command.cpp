@@ -10,6 +10,7 @@
 #include "cli/options.hpp"
 #include "eval/records_csv.hpp"
 #include "eval/report.hpp"
+#include "policies/alpha_vector_policy.hpp"
 #include "policies/registry.hpp"
 
 namespace olfsearch::cli {
@@ -20,14 +21,25 @@ struct CompareOptions {
   std::string policies;
   ScenarioOptions scenario;
   BatchOptions batch;
+  std::string solution;  // a solved POMDP for the perseus and qmdp policies; empty: none
 };
 
 void run_compare(const CompareOptions& o) {
-  const policies::Registry registry = policies::builtin_registry();
+  const eval::Scenario scenario = o.scenario.scenario();
+  policies::Registry registry = policies::builtin_registry();
+  if (!o.solution.empty()) {
+    policies::add_solution_policies(registry, std::make_shared<const policies::AlphaVectorSolution>(
+                                                  policies::read_solution_for(o.solution, scenario.config.dump())));
+  }
   // Every spec is checked before the first episode runs.
   std::vector<std::unique_ptr<policies::Policy>> contenders;
-  for (const std::string& spec : policies::split_policy_list(o.policies)) contenders.push_back(registry.create(spec));
-  const eval::Scenario scenario = o.scenario.scenario();
+  for (const std::string& spec : policies::split_policy_list(o.policies)) {
+    const std::string name = policies::parse_policy_spec(spec).name;
+    if (o.solution.empty() && (name == policies::kPerseusPolicyName || name == policies::kQmdpPolicyName)) {
+      throw UsageError("policy '" + name + "' acts by a solved POMDP: pass --solution FILE (made by olfsearch solve)");
+    }
+    contenders.push_back(registry.create(spec));
+  }
   const std::uint64_t episodes = o.batch.episode_count();
   o.batch.evaluator_options("");  // validates seed and threads
   const auto json = open_output(o.batch.json, "--json");
@@ -68,6 +80,9 @@ void add_compare_command(CLI::App& app) {
   command->add_option("--policies", options->policies, "Comma-separated policy specs, e.g. passive,cone,pruned:p_c=0.02")
       ->required();
   add_scenario_options(*command, options->scenario);
+  command->add_option("--solution", options->solution,
+                      "Solution file of olfsearch solve, for the policies perseus and qmdp (refused if made for "
+                      "another scenario)");
   add_batch_options(*command, options->batch);
   add_rollout_options(*command, options->batch);
   add_recording_options(*command, options->batch);

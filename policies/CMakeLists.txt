@@ -19,6 +19,8 @@ olfsearch_module(policies
     random_walk.cpp
     distance_look.cpp
     space_aware_infotaxis.cpp
+    alpha_vector_solution.cpp
+    alpha_vector_policy.cpp
   DEPENDS
     olfsearch::inference)
 

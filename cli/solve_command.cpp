@@ -1,0 +1,128 @@
+// `olfsearch solve`: a near-optimal policy of the scenario's POMDP (solve/solver.hpp),
+// written as a solution file for the `perseus` and `qmdp` policies of `compare` and
+// `evaluate` (--solution FILE). One line per iteration on stderr: the vectors and the
+// bounds on the optimal mean cost from the first contact.
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "cli/command.hpp"
+#include "cli/options.hpp"
+#include "policies/alpha_vector_solution.hpp"
+#include "solve/cassandra_export.hpp"
+#include "solve/offset_pomdp.hpp"
+#include "solve/solver.hpp"
+
+namespace olfsearch::cli {
+
+namespace {
+
+struct SolveCommandOptions {
+  ScenarioOptions scenario;
+  std::string out;
+  std::string checkpoint;
+  std::string export_pomdp;
+  std::string export_discount = "0.999";
+  std::string beliefs = "2000";
+  std::string iterations = "200";
+  std::string seed = "1";
+  std::string threads = "2";
+  std::string stranded_cost = "inf";
+  std::string time_limit = "600";
+  std::string lower_points = "400";
+  std::string target_gap = "0.0001";
+};
+
+double parse_cost(const std::string& text) {
+  if (text == "inf") return std::numeric_limits<double>::infinity();
+  const double c = parse_real(text, "--stranded-cost");
+  if (c < 0.0) throw UsageError("--stranded-cost must be >= 0 or inf, got " + text);
+  return c;
+}
+
+std::string percent(double upper, double lower) {
+  if (!std::isfinite(upper)) return "n/a";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(2) << 100.0 * (upper - lower) / upper << "%";
+  return os.str();
+}
+
+void run_solve(const SolveCommandOptions& o) {
+  const eval::Scenario scenario = o.scenario.scenario();
+  solve::PomdpOptions pomdp_options;
+  pomdp_options.stranded_cost = parse_cost(o.stranded_cost);
+  solve::SolveOptions options;
+  options.collection.beliefs = parse_unsigned(o.beliefs, "--beliefs", 1);
+  options.collection.seed = parse_unsigned(o.seed, "--seed", 0);
+  options.max_iterations = parse_unsigned(o.iterations, "--iterations", 1);
+  options.threads = static_cast<unsigned>(parse_integer(o.threads, "--threads", 1, 1024));
+  options.time_limit_seconds = parse_real(o.time_limit, "--time-limit");
+  if (!(options.time_limit_seconds > 0.0)) throw UsageError("--time-limit must be positive");
+  options.lower_bound_points = parse_unsigned(o.lower_points, "--lower-points", 0);
+  options.target_gap = parse_real(o.target_gap, "--target-gap");
+  if (options.target_gap < 0.0) throw UsageError("--target-gap must be >= 0");
+  options.checkpoint = o.checkpoint;
+  options.validate();
+  const double discount = parse_real(o.export_discount, "--export-discount");
+  if (!(discount > 0.0 && discount <= 1.0)) throw UsageError("--export-discount must lie in (0, 1]");
+  if (o.out.empty() && o.export_pomdp.empty()) throw UsageError("solve needs --out FILE or --export-pomdp FILE");
+  // Unwritable paths fail before any work.
+  for (const std::string* path : {&o.out, &o.export_pomdp}) {
+    if (path->empty()) continue;
+    std::FILE* probe = std::fopen((*path + ".tmp").c_str(), "wb");
+    if (probe == nullptr) throw UsageError("cannot write '" + *path + "'");
+    std::fclose(probe);
+    std::remove((*path + ".tmp").c_str());
+  }
+
+  const solve::OffsetPomdp pomdp = solve::make_offset_pomdp(scenario, pomdp_options);
+  std::cerr << "solving " << scenario.describe() << ": " << pomdp.state_count() << " states, " << pomdp.action_count()
+            << " moves, " << pomdp.outcome_count() << " outcomes, " << pomdp.starts().size() << " start beliefs\n";
+  if (!o.export_pomdp.empty()) {
+    solve::export_cassandra(pomdp, o.export_pomdp, discount);
+    std::cerr << "wrote " << o.export_pomdp << "\n";
+    if (o.out.empty()) return;
+  }
+  const auto progress = [](const solve::IterationReport& r) {
+    std::cerr << "iteration " << r.iteration << ": " << r.vectors << " vectors, " << r.backups << " backups, cost in ["
+              << std::setprecision(6) << r.lower << ", " << r.upper << "], gap " << percent(r.upper, r.lower) << ", "
+              << std::setprecision(3) << r.seconds << " s\n";
+  };
+  const solve::SolveResult result = solve::solve_pomdp(pomdp, options, progress);
+  if (result.resumed_at > 0) std::cerr << "resumed from iteration " << result.resumed_at << " of " << o.checkpoint << "\n";
+  policies::write_solution(o.out, result.solution);
+  std::cout << "optimal mean cost from the first contact in [" << std::setprecision(6) << result.solution.lower_bound
+            << ", " << result.solution.upper_bound << "] (gap "
+            << percent(result.solution.upper_bound, result.solution.lower_bound) << "), " << result.beliefs
+            << " beliefs, " << result.history.size() << " iterations (" << result.stop_reason << "); wrote " << o.out
+            << "\n";
+}
+
+}  // namespace
+
+void add_solve_command(CLI::App& app) {
+  auto o = std::make_shared<SolveCommandOptions>();
+  CLI::App* command = app.add_subcommand("solve", "Solve the scenario's POMDP near-optimally (Perseus, with bounds)");
+  add_scenario_options(*command, o->scenario);
+  command->add_option("--out", o->out, "Write the solution (alpha vectors) to FILE");
+  command->add_option("--checkpoint", o->checkpoint, "Resume from and save to FILE after every iteration");
+  command->add_option("--export-pomdp", o->export_pomdp, "Write the POMDP in Cassandra's .pomdp format to FILE");
+  command->add_option("--export-discount", o->export_discount, "Discount written to the .pomdp file")->capture_default_str();
+  command->add_option("--beliefs", o->beliefs, "Beliefs to collect for the backups")->capture_default_str();
+  command->add_option("--iterations", o->iterations, "Most Perseus iterations")->capture_default_str();
+  command->add_option("--seed", o->seed, "Seed of the belief collection and of Perseus")->capture_default_str();
+  command->add_option("--threads", o->threads, "Worker threads")->capture_default_str();
+  command->add_option("--stranded-cost", o->stranded_cost, "Lattice: cost of stranding the source, or inf to forbid it")
+      ->capture_default_str();
+  command->add_option("--time-limit", o->time_limit, "Seconds of iterations at most")->capture_default_str();
+  command->add_option("--lower-points", o->lower_points, "Beliefs that carry the lower bound")->capture_default_str();
+  command->add_option("--target-gap", o->target_gap, "Stop at this relative gap between the bounds")->capture_default_str();
+  command->callback([o] { run_solve(*o); });
+}
+
+}  // namespace olfsearch::cli

@@ -1,0 +1,14 @@
+olfsearch_module(solve
+  SOURCES
+    offset_pomdp.cpp
+    belief_step.cpp
+    alpha_set.cpp
+    mdp_bounds.cpp
+    belief_collection.cpp
+    perseus.cpp
+    sawtooth.cpp
+    solve_checkpoint.cpp
+    solver.cpp
+    cassandra_export.cpp
+  DEPENDS
+    olfsearch::eval nlohmann_json::nlohmann_json Threads::Threads)

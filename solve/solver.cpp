@@ -1,0 +1,161 @@
+#include "solve/solver.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include "solve/alpha_set.hpp"
+#include "solve/mdp_bounds.hpp"
+#include "solve/perseus.hpp"
+#include "solve/sawtooth.hpp"
+#include "solve/solve_checkpoint.hpp"
+
+namespace olfsearch::solve {
+
+void SolveOptions::validate() const {
+  collection.validate();
+  if (max_iterations < 1) throw std::invalid_argument("the solver needs at least one iteration");
+  if (!(stall_change >= 0.0)) throw std::invalid_argument("the stall change must be >= 0");
+  if (stall_iterations < 1) throw std::invalid_argument("the stall window must be at least one iteration");
+  if (!(target_gap >= 0.0)) throw std::invalid_argument("the target gap must be >= 0");
+  if (!(time_limit_seconds > 0.0)) throw std::invalid_argument("the time limit must be positive");
+  if (threads < 1 || threads > 1024) throw std::invalid_argument("the solver's threads must lie in [1, 1024]");
+  if (batch < 1) throw std::invalid_argument("the Perseus batch must be at least 1");
+}
+
+nlohmann::json SolveOptions::to_json() const {
+  return {{"solver", "perseus"},
+          {"beliefs", collection.beliefs},
+          {"collection_steps", collection.max_steps},
+          {"seed", collection.seed},
+          {"batch", batch},
+          {"lower_bound_points", lower_bound_points}};
+}
+
+nlohmann::json to_json(const IterationReport& r) {
+  return {{"iteration", r.iteration}, {"vectors", r.vectors}, {"backups", r.backups},
+          {"upper", r.upper},         {"lower", r.lower},     {"seconds", r.seconds}};
+}
+
+IterationReport iteration_report(const nlohmann::json& j) {
+  IterationReport r;
+  r.iteration = j.at("iteration").get<std::size_t>();
+  r.vectors = j.at("vectors").get<std::size_t>();
+  r.backups = j.at("backups").get<std::size_t>();
+  // JSON has no infinity: a forbidden stranding's bound is written as null.
+  r.upper = j.at("upper").is_null() ? INFINITY : j.at("upper").get<double>();
+  r.lower = j.at("lower").is_null() ? INFINITY : j.at("lower").get<double>();
+  r.seconds = j.at("seconds").get<double>();
+  return r;
+}
+
+namespace {
+
+struct StartBounds {
+  double upper = 0.0;
+  double lower = 0.0;
+};
+
+StartBounds start_bounds(const OffsetPomdp& pomdp, const AlphaSet& set, const SawtoothBound& lower) {
+  StartBounds b;
+  Eigen::RowVectorXd scratch;
+  std::vector<double> dense(static_cast<std::size_t>(pomdp.state_count()), 0.0);
+  for (const auto& s : pomdp.starts()) {
+    b.upper += s.weight * set.best(s.belief, scratch).value;
+    b.lower += s.weight * lower.at(s.belief, dense);
+  }
+  return b;
+}
+
+}  // namespace
+
+SolveResult solve_pomdp(const OffsetPomdp& pomdp, const SolveOptions& options, const ProgressSink& progress) {
+  options.validate();
+  const auto began = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count(); };
+
+  const Eigen::VectorXd corners = mdp_values(pomdp);
+  const Eigen::MatrixXd q = qmdp_vectors(pomdp, corners);
+  const BlindPlan plan = blind_plan_vector(pomdp, corners);
+  const std::vector<Belief> beliefs = collect_beliefs(pomdp, q, options.collection);
+
+  AlphaSet set(plan.cost, {static_cast<std::uint32_t>(plan.first_action)});
+  const std::size_t points = std::min(options.lower_bound_points, beliefs.size());
+  SawtoothBound lower(pomdp, corners, std::vector<Belief>(beliefs.begin(), beliefs.begin() + static_cast<std::ptrdiff_t>(points)));
+
+  SolveResult result;
+  result.beliefs = beliefs.size();
+  std::size_t iteration = 0;
+  const nlohmann::json settings = options.to_json();
+  if (!options.checkpoint.empty() && std::filesystem::exists(options.checkpoint)) {
+    SolveCheckpoint c = read_checkpoint(options.checkpoint);
+    if (c.fingerprint != pomdp.fingerprint() || c.settings != settings) {
+      throw std::invalid_argument("checkpoint '" + options.checkpoint +
+                                  "' belongs to another problem or solver setting; remove it or pick another path");
+    }
+    if (static_cast<int>(c.vectors.rows()) != pomdp.state_count()) {
+      throw std::invalid_argument("checkpoint '" + options.checkpoint + "' holds vectors of another state count");
+    }
+    set = AlphaSet(c.vectors, std::move(c.actions));
+    lower.set_point_values(std::move(c.lower_values));
+    iteration = c.iteration;
+    result.history = std::move(c.history);
+    result.resumed_at = iteration;
+  }
+
+  std::vector<double> values = belief_values(beliefs, set, options.threads);
+  std::size_t stalled = 0;
+  result.stop_reason = "iteration limit";
+  while (iteration < options.max_iterations) {
+    const StartBounds before = start_bounds(pomdp, set, lower);
+    PerseusIterationStats stats;
+    set = perseus_iteration(pomdp, beliefs, set, values, options.collection.seed, iteration, options.threads,
+                            options.batch, &stats);
+    lower.sweep(options.threads);
+    ++iteration;
+    const StartBounds now = start_bounds(pomdp, set, lower);
+    IterationReport r{iteration, set.size(), stats.backups, now.upper, now.lower, elapsed()};
+    result.history.push_back(r);
+    if (progress) progress(r);
+    if (!options.checkpoint.empty()) {
+      write_checkpoint(options.checkpoint,
+                       {pomdp.fingerprint(), settings, iteration, set.columns(), set.actions(), lower.point_values(),
+                        result.history});
+    }
+    const bool moved = !(std::abs(before.upper - now.upper) <= options.stall_change);
+    stalled = moved ? 0 : stalled + 1;
+    if (std::isfinite(now.upper) && now.upper - now.lower <= options.target_gap * now.upper) {
+      result.stop_reason = "gap reached";
+      break;
+    }
+    if (stalled >= options.stall_iterations) {
+      result.stop_reason = "upper bound settled";
+      break;
+    }
+    if (elapsed() > options.time_limit_seconds) {
+      result.stop_reason = "time limit";
+      break;
+    }
+  }
+
+  policies::AlphaVectorSolution& s = result.solution;
+  s.fingerprint = pomdp.fingerprint();
+  nlohmann::json solver = settings;
+  solver["stranded_cost"] = std::isinf(pomdp.stranded_cost()) ? nlohmann::json("inf") : nlohmann::json(pomdp.stranded_cost());
+  solver["iterations"] = iteration;
+  solver["stop"] = result.stop_reason;
+  s.solver = solver.dump();
+  s.box = pomdp.box();
+  s.moves = pomdp.moves();
+  s.sets.push_back({"perseus", set.columns(), set.actions()});
+  std::vector<std::uint32_t> q_actions;
+  for (int a = 0; a < pomdp.action_count(); ++a) q_actions.push_back(static_cast<std::uint32_t>(a));
+  s.sets.push_back({"qmdp", q, q_actions});
+  const StartBounds final_bounds = start_bounds(pomdp, set, lower);
+  s.upper_bound = final_bounds.upper;
+  s.lower_bound = final_bounds.lower;
+  return result;
+}
+
+}  // namespace olfsearch::solve

@@ -1,0 +1,67 @@
+#pragma once
+// The near-optimal solver of an offset POMDP (solve/offset_pomdp.hpp): Perseus
+// (solve/perseus.hpp) for the policy and an upper bound on the optimal cost, the sawtooth
+// bound (solve/sawtooth.hpp) for a lower one, both reported at the start beliefs after
+// every iteration, weighted by the first contact's law. A run can be resumed from its
+// checkpoint (solve/solve_checkpoint.hpp) and gives the same result as one that was not
+// interrupted.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "policies/alpha_vector_solution.hpp"
+#include "solve/belief_collection.hpp"
+#include "solve/offset_pomdp.hpp"
+
+namespace olfsearch::solve {
+
+struct SolveOptions {
+  CollectionOptions collection;
+  std::size_t max_iterations = 200;
+  // Stop once the upper bound has not moved by more than this for `stall_iterations`.
+  double stall_change = 1e-6;
+  std::size_t stall_iterations = 5;
+  // Stop once (upper - lower) / upper is below this.
+  double target_gap = 1e-4;
+  double time_limit_seconds = 600.0;  // wall time for the iterations (checked after each)
+  unsigned threads = 2;
+  std::size_t batch = 8;  // Perseus backups drawn at once (fixed: results do not depend on threads)
+  std::size_t lower_bound_points = 400;
+  std::string checkpoint;  // empty: none
+
+  // Throws std::invalid_argument naming the wrong field.
+  void validate() const;
+  // The settings that decide each iteration's result (not when to stop, the threads or the
+  // checkpoint path): a checkpoint resumes only under the same ones.
+  nlohmann::json to_json() const;
+};
+
+struct IterationReport {
+  std::size_t iteration = 0;
+  std::size_t vectors = 0;
+  std::size_t backups = 0;
+  double upper = 0.0;  // Perseus: sum_starts w min_k alpha_k . b0
+  double lower = 0.0;  // sawtooth at the starts
+  double seconds = 0.0;  // since the solve began (this process)
+};
+
+nlohmann::json to_json(const IterationReport& r);
+IterationReport iteration_report(const nlohmann::json& j);
+
+struct SolveResult {
+  policies::AlphaVectorSolution solution;
+  std::vector<IterationReport> history;
+  std::size_t beliefs = 0;
+  std::size_t resumed_at = 0;  // the iteration the checkpoint held (0: a fresh start)
+  std::string stop_reason;
+};
+
+using ProgressSink = std::function<void(const IterationReport&)>;
+
+SolveResult solve_pomdp(const OffsetPomdp& pomdp, const SolveOptions& options, const ProgressSink& progress = {});
+
+}  // namespace olfsearch::solve

@@ -1,0 +1,4 @@
+# tests of solve/ and of the alpha-vector solution file it writes for policies/
+olfsearch_test(solve_solver_test SOURCES solver_test.cpp DEPENDS olfsearch::solve)
+olfsearch_test(solve_solution_file_test SOURCES solution_file_test.cpp DEPENDS olfsearch::policies)
+olfsearch_test(solve_offset_pomdp_test SOURCES offset_pomdp_test.cpp DEPENDS olfsearch::solve)
