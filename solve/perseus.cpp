@@ -108,6 +108,7 @@ AlphaSet perseus_iteration(const OffsetPomdp& pomdp, const std::vector<Belief>& 
   std::vector<Eigen::VectorXd> kept;
   std::vector<std::uint32_t> kept_actions;
   std::vector<bool> old_taken(set.size(), false);
+  std::vector<bool> backed_up(beliefs.size(), false);
   PerseusIterationStats local;
 
   while (!pending.empty()) {
@@ -123,6 +124,7 @@ AlphaSet perseus_iteration(const OffsetPomdp& pomdp, const std::vector<Belief>& 
     const std::size_t first_new = kept.size();
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t b = pending[i];
+      backed_up[b] = true;
       if (results[i].value <= values[b]) {
         kept.push_back(std::move(results[i].alpha));
         kept_actions.push_back(results[i].action);
@@ -131,20 +133,23 @@ AlphaSet perseus_iteration(const OffsetPomdp& pomdp, const std::vector<Belief>& 
         const std::size_t old = set.best(beliefs[b], scratch[0]).index;
         if (!old_taken[old]) {
           old_taken[old] = true;
-          kept.push_back(set.by_state().row(static_cast<Eigen::Index>(old)).transpose());
+          kept.push_back(set.by_state().col(static_cast<Eigen::Index>(old)));
           kept_actions.push_back(set.actions()[old]);
         }
         // The old vector leaves this belief's value as it was.
         improved[b] = std::min(improved[b], values[b]);
       }
     }
-    // Score the pending beliefs against the vectors just kept; those no worse than V_n
-    // are done.
+    // Score the pending beliefs against the vectors just kept. A belief is done once it
+    // was backed up or a kept vector improves it strictly: an old vector kept for a
+    // belief whose backup failed leaves the others it is best for pending, so that each
+    // gets a backup of its own (Spaan & Vlassis drop those too; with a first vector that
+    // is a whole plan's cost, one failed backup would then end every iteration).
     parallel_for(pending.size(), threads, [&](std::size_t i, unsigned) {
       const std::size_t b = pending[i];
       for (std::size_t k = first_new; k < kept.size(); ++k) improved[b] = std::min(improved[b], dot(beliefs[b], kept[k]));
     });
-    std::erase_if(pending, [&](std::size_t b) { return improved[b] <= values[b]; });
+    std::erase_if(pending, [&](std::size_t b) { return backed_up[b] || improved[b] < values[b]; });
   }
   values = improved;
   if (stats != nullptr) *stats = local;

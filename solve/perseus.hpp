@@ -7,7 +7,7 @@
 // of the set B: pick a belief not yet improved, back it up (the best action, and for each
 // outcome the best vector of V_n for the belief that follows), keep the new vector if it
 // improves that belief (else the belief's best vector of V_n), and drop from the pending
-// beliefs every one the vectors kept so far already improve. Every kept vector is the
+// beliefs every one the vectors kept so far improve strictly (or that was backed up). Every kept vector is the
 // exact cost of a policy tree (act, observe, follow a vector of V_n), so min_k alpha_k . b
 // is an upper bound on the optimal cost at every belief, not only at those of B.
 //
@@ -41,8 +41,9 @@ struct PerseusIterationStats {
   std::size_t kept = 0;  // vectors of V_{n+1} that came from a backup
 };
 
-// One iteration. `values` holds V_n(b) for every belief of `beliefs` on entry and
-// V_{n+1}(b) on return.
+// One iteration. `values` holds V_n(b) for every belief of `beliefs` on entry (exactly:
+// a backup is kept when it does not exceed it) and on return an upper estimate of
+// V_{n+1}(b) (exact for the beliefs scored against every kept vector).
 AlphaSet perseus_iteration(const OffsetPomdp& pomdp, const std::vector<Belief>& beliefs, const AlphaSet& set,
                            std::vector<double>& values, std::uint64_t seed, std::uint64_t iteration, unsigned threads,
                            std::size_t batch, PerseusIterationStats* stats = nullptr);

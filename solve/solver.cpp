@@ -110,8 +110,13 @@ SolveResult solve_pomdp(const OffsetPomdp& pomdp, const SolveOptions& options, c
   while (iteration < options.max_iterations) {
     const StartBounds before = start_bounds(pomdp, set, lower);
     PerseusIterationStats stats;
+    const std::vector<double> previous = values;
     set = perseus_iteration(pomdp, beliefs, set, values, options.collection.seed, iteration, options.threads,
                             options.batch, &stats);
+    // The iteration's values are upper estimates for beliefs it set aside early; the next
+    // one must compare its backups against the exact V_{n+1}, or it could keep a vector
+    // that is worse at its belief.
+    values = belief_values(beliefs, set, options.threads);
     lower.sweep(options.threads);
     ++iteration;
     const StartBounds now = start_bounds(pomdp, set, lower);
@@ -123,7 +128,14 @@ SolveResult solve_pomdp(const OffsetPomdp& pomdp, const SolveOptions& options, c
                        {pomdp.fingerprint(), settings, iteration, set.columns(), set.actions(), lower.point_values(),
                         result.history});
     }
-    const bool moved = !(std::abs(before.upper - now.upper) <= options.stall_change);
+    // Values settle from the deepest beliefs back to the starts, so the starts' bound can
+    // rest for a while and move again: the stall counts iterations in which no belief of
+    // the set improved by more than stall_change.
+    double rise = 0.0;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (std::isfinite(previous[i])) rise = std::max(rise, previous[i] - values[i]);
+    }
+    const bool moved = rise > options.stall_change || !std::isfinite(before.upper);
     stalled = moved ? 0 : stalled + 1;
     if (std::isfinite(now.upper) && now.upper - now.lower <= options.target_gap * now.upper) {
       result.stop_reason = "gap reached";

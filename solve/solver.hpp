@@ -22,7 +22,7 @@ namespace olfsearch::solve {
 struct SolveOptions {
   CollectionOptions collection;
   std::size_t max_iterations = 200;
-  // Stop once the upper bound has not moved by more than this for `stall_iterations`.
+  // Stop once no belief's value has improved by more than this for `stall_iterations`.
   double stall_change = 1e-6;
   std::size_t stall_iterations = 5;
   // Stop once (upper - lower) / upper is below this.
