@@ -1,6 +1,7 @@
 #include "solve/mdp_bounds.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -64,7 +65,18 @@ BlindPlan blind_plan_vector(const OffsetPomdp& pomdp, const Eigen::VectorXd& val
     if (plan.length > limit) throw std::logic_error("no blind plan covers every offset");
     // The target: the unfound offset nearest to its goal; the move: the first of its
     // optimal moves that strands nothing still unfound (when stranding is forbidden).
-    order = active;
+    // When stranding is forbidden and some unfound offset could be stranded (the
+    // lattice's row of the searcher), only those are targets: chasing another with a
+    // crosswind move could undo the last one for ever.
+    const auto at_risk = [&](std::int32_t original) {
+      for (int a = 0; a < A; ++a) {
+        if (pomdp.next(a, where[original]) == OffsetPomdp::kStranded) return true;
+      }
+      return false;
+    };
+    order.clear();
+    if (forbid) std::copy_if(active.begin(), active.end(), std::back_inserter(order), at_risk);
+    if (order.empty()) order = active;
     std::stable_sort(order.begin(), order.end(),
                      [&](std::int32_t x, std::int32_t y) { return values[where[x]] < values[where[y]]; });
     int chosen = -1;
