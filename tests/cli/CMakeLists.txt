@@ -28,3 +28,5 @@ endif()
 olfsearch_cli_test(cli_test SOURCES cli_test.cpp)
 # `olfsearch tune`: bad input, the report and the trace, an infeasible cap.
 olfsearch_cli_test(cli_tune_test SOURCES tune_test.cpp)
+# `olfsearch solve`, its checkpoint, and compare's use and refusal of a solution.
+olfsearch_cli_test(cli_solve_test SOURCES solve_test.cpp)

@@ -1,0 +1,79 @@
+// `olfsearch solve` and the solution's use by `compare`, as a user runs them: a solution
+// written, resumed from its checkpoint, and refused with one line and status 2 by a run
+// of another scenario; perseus without a solution refused likewise.
+#include <algorithm>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "tests/cli/process.hpp"
+
+namespace {
+
+using ::testing::HasSubstr;
+using olfsearch::test::Result;
+using olfsearch::test::ScratchDir;
+
+Result run(const std::string& arguments, const ScratchDir& dir) {
+  std::vector<std::string> argv{OLFSEARCH_BINARY};
+  std::istringstream words(arguments);
+  for (std::string w; words >> w;) argv.push_back(w);
+  return olfsearch::test::run(argv, dir);
+}
+
+// The 5-cell 1-D world with two hit levels: solved in well under a second.
+const std::string kTiny = " --model isotropic --dims 1 --lambda 1 --intensity 1 --grid 5 --hit-levels 2";
+
+void expect_one_line_refusal(const Result& r, const std::string& reason) {
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, HasSubstr(reason));
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+TEST(SolveCommand, WritesASolutionThatCompareRunsAndPrintsTheBoundsPerIteration) {
+  const ScratchDir dir;
+  const std::string sol = (dir / "tiny.bin").string();
+  const Result solved = run("solve" + kTiny + " --beliefs 200 --iterations 20 --out " + sol, dir);
+  ASSERT_EQ(solved.status, 0) << solved.err;
+  EXPECT_THAT(solved.err, HasSubstr("iteration 1: "));
+  EXPECT_THAT(solved.out, HasSubstr("optimal mean cost from the first contact in ["));
+  const Result compared = run("compare --policies perseus,qmdp,space-aware-infotaxis --solution " + sol + kTiny +
+                                  " --episodes 50 --rollouts 0",
+                              dir);
+  ASSERT_EQ(compared.status, 0) << compared.err;
+  EXPECT_THAT(compared.out, HasSubstr("perseus"));
+  EXPECT_THAT(compared.out, HasSubstr("qmdp"));
+}
+
+TEST(SolveCommand, ResumesFromItsCheckpointToTheSameSolution) {
+  const ScratchDir dir;
+  const std::string ckpt = (dir / "run.ckpt").string();
+  const std::string base = "solve" + kTiny + " --beliefs 200 --target-gap 0 ";
+  ASSERT_EQ(run(base + "--iterations 6 --out " + (dir / "whole.bin").string(), dir).status, 0);
+  ASSERT_EQ(run(base + "--iterations 3 --checkpoint " + ckpt + " --out " + (dir / "part.bin").string(), dir).status, 0);
+  const Result resumed = run(base + "--iterations 6 --checkpoint " + ckpt + " --out " + (dir / "resumed.bin").string(), dir);
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_THAT(resumed.err, HasSubstr("resumed from iteration 3"));
+  EXPECT_EQ(olfsearch::test::read_file(dir / "resumed.bin"), olfsearch::test::read_file(dir / "whole.bin"));
+}
+
+TEST(SolveCommand, CompareRefusesASolutionOfAnotherScenarioOrAMissingOne) {
+  const ScratchDir dir;
+  const std::string sol = (dir / "tiny.bin").string();
+  ASSERT_EQ(run("solve" + kTiny + " --beliefs 100 --iterations 2 --out " + sol, dir).status, 0);
+  expect_one_line_refusal(
+      run("compare --policies perseus --solution " + sol + " --model isotropic --dims 1 --episodes 5", dir),
+      "was made for");
+  expect_one_line_refusal(run("compare --policies perseus --model isotropic --dims 1 --episodes 5", dir),
+                          "pass --solution FILE");
+  expect_one_line_refusal(run("compare --policies qmdp --solution " + (dir / "none.bin").string() + kTiny, dir),
+                          "cannot open the solution file");
+  expect_one_line_refusal(run("solve" + kTiny + " --out /nonexistent-dir/s.bin", dir), "cannot write");
+  expect_one_line_refusal(run("solve --start 0,5 --stranded-cost -1 --out " + sol, dir), "--stranded-cost");
+}
+
+}  // namespace
