@@ -37,6 +37,7 @@ add_subdirectory(stats)
 add_subdirectory(run)
 add_subdirectory(tune)
 add_subdirectory(reproduce)
+add_subdirectory(solve)
 add_subdirectory(cli)
 
 if(OLFSEARCH_BUILD_TESTS)

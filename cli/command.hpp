@@ -23,5 +23,6 @@ void add_report_command(CLI::App& app);
 void add_scaling_command(CLI::App& app);
 void add_reproduce_command(CLI::App& app);
 void add_exact_command(CLI::App& app);
+void add_solve_command(CLI::App& app);
 
 }  // namespace olfsearch::cli

@@ -17,5 +17,7 @@ olfsearch_module(policies
     thompson.cpp
     random_walk.cpp
     space_aware_infotaxis.cpp
+    alpha_vector_solution.cpp
+    alpha_vector_policy.cpp
   DEPENDS
     olfsearch::inference)
