@@ -11,5 +11,7 @@ olfsearch_module(plume
     lattice_world.cpp
     isotropic_model.cpp
     isotropic_world.cpp
+    windy_model.cpp
+    windy_world.cpp
   DEPENDS
     Eigen3::Eigen Boost::headers olfsearch_pcg)

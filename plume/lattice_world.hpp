@@ -27,6 +27,8 @@ class LatticeWorld : public World {
   std::string name() const override { return "lattice"; }
   int dimensions() const override { return 2; }
   std::optional<Offset> wind() const override { return Offset{0, 1, 0}; }
+  // D = (pL + pR) / 2, V = 1 row per step.
+  std::optional<Transport> transport() const override { return Transport{params().diffusivity(), 1.0}; }
 
   std::span<const Move> moves() const override;
   // from + m. Throws std::invalid_argument for a move the lattice forbids (downwind, or

@@ -27,6 +27,17 @@ struct Start {
   Observation contact;
 };
 
+// The transport of odor by a world's mean flow, in cells and steps: the eddy diffusivity
+// D (cells^2 per step) and the mean wind speed V (cells per step). Policies that scale their
+// moves by the plume's width, sqrt(D y / V) at a distance y downwind of the source, read it
+// here. The lattice has D = (pL + pR) / 2 and V = 1 (one row per step).
+struct Transport {
+  double diffusivity = 0.0;
+  double wind_speed = 0.0;
+  // D / V in cells: the plume's squared half-width grows by 2 D / V per cell downwind.
+  double diffusion_length() const { return diffusivity / wind_speed; }
+};
+
 class World {
  public:
   virtual ~World() = default;
@@ -39,6 +50,8 @@ class World {
   // (cone, pruned, counterturning, cast-and-surge) read it here and refuse a world
   // without one. The lattice's wind blows toward +y.
   virtual std::optional<Offset> wind() const { return std::nullopt; }
+  // The mean flow's transport parameters, for a world with a wind (none otherwise).
+  virtual std::optional<Transport> transport() const { return std::nullopt; }
 
   // The moves the searcher may choose from, in the world's fixed tie-break order.
   virtual std::span<const Move> moves() const = 0;
