@@ -71,7 +71,7 @@ double parse_real(const std::string& text, const std::string& option) {
 bool ScenarioOptions::isotropic() const { return model == "isotropic"; }
 
 eval::LatticeScenarioConfig ScenarioOptions::config() const {
-  if (isotropic()) throw UsageError("this command runs the lattice model only; drop --model isotropic");
+  if (model != "lattice") throw UsageError("this command runs the lattice model only; drop --model " + model);
   if (start.empty()) throw UsageError("--model lattice needs --start X,Y");
   eval::LatticeScenarioConfig c;
   c.start = parse_site(start, "--start");
@@ -100,6 +100,28 @@ eval::IsotropicScenarioConfig ScenarioOptions::isotropic_config() const {
   return c;
 }
 
+eval::WindyScenarioConfig ScenarioOptions::windy_config() const {
+  eval::WindyScenarioConfig c;
+  if (!v_bar.empty()) c.model.v_bar = parse_real(v_bar, "--v-bar");
+  if (!tau_bar.empty()) c.model.tau_bar = parse_real(tau_bar, "--tau-bar");
+  if (!r_bar.empty()) c.model.r_bar = parse_real(r_bar, "--r-bar");
+  if (!dx_over_a.empty()) c.model.dx_over_a = parse_real(dx_over_a, "--dx-over-a");
+  if (!kernel.empty()) c.model.kernel = plume::parse_windy_kernel(kernel);
+  if (!windy_grid.empty()) {
+    const plume::Site g = parse_site(windy_grid, "--windy-grid");
+    c.model.width = g.x;
+    c.model.length = g.y;
+  }
+  if (!windy_start.empty()) c.model.start = parse_site(windy_start, "--windy-start");
+  if (!windy_hit_levels.empty()) {
+    c.model.hit_levels = static_cast<int>(parse_integer(windy_hit_levels, "--windy-hit-levels", 2, 1000));
+  }
+  if (!cells_per_lambda.empty()) c.model.cells_per_lambda = parse_real(cells_per_lambda, "--cells-per-lambda");
+  c.max_steps = static_cast<long>(parse_integer(max_steps, "--max-steps", 1, std::numeric_limits<long>::max()));
+  c.validate();
+  return c;
+}
+
 eval::Scenario ScenarioOptions::scenario() const {
   const auto refuse = [&](const std::vector<const CLI::Option*>& flags, const std::string& why) {
     for (const CLI::Option* f : flags) {
@@ -108,14 +130,22 @@ eval::Scenario ScenarioOptions::scenario() const {
   };
   if (model == "lattice") {
     refuse(isotropic_flags, " (it belongs to --model isotropic)");
+    refuse(windy_flags, " (it belongs to --model windy)");
     return eval::make_lattice_scenario(config());
   }
   if (model == "isotropic") {
     refuse(lattice_flags, ": the searcher starts at the centre of the grid after its first hit, and the "
                           "likelihood is the model's own");
+    refuse(windy_flags, " (it belongs to --model windy)");
     return eval::make_isotropic_scenario(isotropic_config());
   }
-  throw UsageError("--model expects lattice or isotropic, got '" + model + "'");
+  if (model == "windy") {
+    refuse(lattice_flags, ": the searcher starts at --windy-start after its first hit, and the likelihood is "
+                          "the model's own");
+    refuse(isotropic_flags, " (it belongs to --model isotropic)");
+    return eval::make_windy_scenario(windy_config());
+  }
+  throw UsageError("--model expects lattice, isotropic or windy, got '" + model + "'");
 }
 
 std::uint64_t BatchOptions::episode_count() const { return parse_unsigned(episodes, "--episodes", 1); }
@@ -142,8 +172,9 @@ eval::EvaluatorOptions BatchOptions::evaluator_options(const std::string& label)
 void add_scenario_options(CLI::App& command, ScenarioOptions& options) {
   command
       .add_option("--model", options.model,
-                  "World: lattice (the paper's plume) or isotropic (the Poisson-hit benchmark of Loisy & Eloy "
-                  "2022; alone it means --dims 2 --lambda 1 --intensity 2)")
+                  "World: lattice (the paper's plume), isotropic (the Poisson-hit benchmark of Loisy & Eloy "
+                  "2022; alone it means --dims 2 --lambda 1 --intensity 2) or windy (the windy Poisson-hit "
+                  "benchmark of Loisy & Heinonen 2023; alone it means their medium-detections setting)")
       ->capture_default_str();
   command.add_option("--max-steps", options.max_steps, "Step limit per episode (censored beyond)")
       ->capture_default_str();
@@ -170,6 +201,21 @@ void add_scenario_options(CLI::App& command, ScenarioOptions& options) {
       command.add_option("--hit-levels", options.hit_levels,
                          "Isotropic: hit levels H >= 2, the top one meaning H - 1 or more "
                          "(default ceil(mu(1) + sqrt(mu(1))) + 1)"),
+  };
+  options.windy_flags = {
+      command.add_option("--v-bar", options.v_bar, "Windy: mean wind V dx / D (default 2)"),
+      command.add_option("--tau-bar", options.tau_bar, "Windy: particle lifetime V^2 tau / D (default 150)"),
+      command.add_option("--r-bar", options.r_bar,
+                         "Windy: emission, hits per step scale (default 2.5; 0.25 is the low-detections setting)"),
+      command.add_option("--dx-over-a", options.dx_over_a, "Windy: cell size over searcher size, 2d kernel (default 2)"),
+      command.add_option("--kernel", options.kernel,
+                         "Windy: 3d (a searcher in a plane of 3-D space, as published) or 2d (K0 kernel)"),
+      command.add_option("--windy-grid", options.windy_grid, "Windy: cells crosswind,along the wind W,L (default 41,81)"),
+      command.add_option("--windy-start", options.windy_start, "Windy: the searcher's start X,Y (default 20,65)"),
+      command.add_option("--windy-hit-levels", options.windy_hit_levels, "Windy: hit levels H >= 2 (default 2)"),
+      command.add_option("--cells-per-lambda", options.cells_per_lambda,
+                         "Windy: refine the same physical search to this many cells per lambda (default: the "
+                         "grid as given, lambda = 0.987 cells)"),
   };
 }
 

@@ -16,6 +16,7 @@
 #include "eval/isotropic_scenario.hpp"
 #include "eval/report.hpp"
 #include "eval/scenario.hpp"
+#include "eval/windy_scenario.hpp"
 #include "plume/site.hpp"
 
 namespace olfsearch::cli {
@@ -37,7 +38,7 @@ double parse_real(const std::string& text, const std::string& option);
 // paper's lattice plume (the default), or the isotropic Poisson-hit benchmark of Loisy &
 // Eloy (eval/isotropic_scenario.hpp). Each model's own options are refused for the other.
 struct ScenarioOptions {
-  std::string model = "lattice";  // lattice | isotropic
+  std::string model = "lattice";  // lattice | isotropic | windy
   std::string max_steps = std::to_string(eval::kDefaultMaxSteps);
   // The lattice's.
   std::string start;  // "X,Y", required
@@ -51,9 +52,21 @@ struct ScenarioOptions {
   std::string intensity;
   std::string grid;
   std::string hit_levels;
+  // The windy model's; empty: plume/windy_model.hpp's defaults (the published
+  // windy-medium-detections setting).
+  std::string v_bar;
+  std::string tau_bar;
+  std::string r_bar;
+  std::string dx_over_a;
+  std::string kernel;
+  std::string windy_grid;   // "W,L"
+  std::string windy_start;  // "X,Y"
+  std::string windy_hit_levels;
+  std::string cells_per_lambda;
   // The options of each model as registered, to tell whether one was given.
   std::vector<const CLI::Option*> lattice_flags;
   std::vector<const CLI::Option*> isotropic_flags;
+  std::vector<const CLI::Option*> windy_flags;
 
   bool isotropic() const;
   // Validated values of the lattice; throws UsageError or std::invalid_argument with the
@@ -61,6 +74,8 @@ struct ScenarioOptions {
   eval::LatticeScenarioConfig config() const;
   // Validated values of the isotropic model; throws UsageError or std::invalid_argument.
   eval::IsotropicScenarioConfig isotropic_config() const;
+  // Validated values of the windy model; throws UsageError or std::invalid_argument.
+  eval::WindyScenarioConfig windy_config() const;
   // The scenario of the chosen model; throws as config() and isotropic_config() do, and
   // UsageError for an unknown model or an option of the other model.
   eval::Scenario scenario() const;

@@ -195,6 +195,7 @@ ReproductionPlan ReproductionPlan::quick() {
       study("max-likelihood", {25, 50, 100}, {100, 60, 30}, 5000, kPosteriorNote),
       study("infotaxis", {25, 50, 100}, {60, 30, 12}, 5000, kPosteriorNote),
   };
+  p.windy.episodes = 400;
   p.expected_minutes = 1.0;  // measured: 17 s of experiments, 11 s of figures
   return p;
 }
@@ -217,6 +218,7 @@ ReproductionPlan ReproductionPlan::full() {
       study("max-likelihood", {25, 50, 100, 200}, {400, 400, 200, 100}, 10000, kPosteriorNote),
       study("infotaxis", {25, 50, 100, 200}, {400, 200, 100, 30}, 10000, kPosteriorNote),
   };
+  p.windy.episodes = 4000;
   p.expected_minutes = 20.0;  // measured: 17 minutes of experiments, 1 of figures
   return p;
 }
@@ -247,6 +249,7 @@ std::vector<ExperimentResult> reproduce(const ReproductionPlan& plan, const Expe
       {"x0 dependence", [&] { return x0_figure(plan.x0, context); }},
       {"pruned trade-off", [&] { return tradeoff_figure(plan.tradeoff, context); }},
       {"scaling with y0", [&] { return scaling_figure(plan.scaling, context); }},
+      {"counterturning in open space", [&] { return windy_claims(plan.windy, context); }},
   };
   std::vector<ExperimentResult> results;
   for (std::size_t i = 0; i < steps.size(); ++i) {

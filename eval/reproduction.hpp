@@ -16,6 +16,7 @@
 
 #include "eval/reproduction_scaling.hpp"
 #include "eval/reproduction_support.hpp"
+#include "eval/reproduction_windy.hpp"
 #include "plume/site.hpp"
 
 namespace olfsearch::eval {
@@ -111,6 +112,7 @@ struct ReproductionPlan {
   X0FigureOptions x0;
   TradeoffFigureOptions tradeoff;
   ScalingFigureOptions scaling;
+  WindyClaimsOptions windy;  // the continuous-space claims (eval/reproduction_windy.hpp)
   double expected_minutes = 0.0;  // measured on 2 shared cores
 
   // `olfsearch reproduce --quick` (and `make run`): every experiment, small.
