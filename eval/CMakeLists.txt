@@ -3,6 +3,7 @@ olfsearch_module(eval
     episode_record.cpp
     scenario.cpp
     isotropic_scenario.cpp
+    windy_scenario.cpp
     survival_estimator.cpp
     episode.cpp
     evaluator.cpp
@@ -28,6 +29,7 @@ olfsearch_module(eval
     reproduction_histograms.cpp
     reproduction_x0.cpp
     reproduction_tradeoff.cpp
+    reproduction_windy.cpp
     reproduction_report.cpp
     reproduction.cpp
   DEPENDS

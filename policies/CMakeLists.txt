@@ -19,6 +19,9 @@ olfsearch_module(policies
     random_walk.cpp
     distance_look.cpp
     space_aware_infotaxis.cpp
+    wind_frame.cpp
+    counterturning.cpp
+    cast_and_surge.cpp
   DEPENDS
     olfsearch::inference)
 

@@ -4,7 +4,16 @@
 // 5, ...), counterturning at the ends (policies/row_sweep.hpp gives the exact order);
 // restart at every new hit. The source lies in every hit's cone and every cone site is
 // visited row by row, so it never misses.
+//
+// In open space (a world with a wind toward +y that is not the lattice, e.g. the windy
+// benchmark; policies/lattice_requirement.hpp's OpenSweepGrid): a hit carries no
+// direction, so the cone's vertex is the hit's site r, and the sweep covers rows
+// y = r.y - k, x in r.x - k .. r.x + k, entering each row by a step straight upwind. The
+// rows are clipped to the grid; past the grid's upwind edge the cone is exhausted and the
+// searcher gives up. A source downwind of a hit, or outside its 45-degree cone (hits there
+// are rare but possible in a diffusing plume), is missed.
 
+#include <optional>
 #include <string_view>
 
 #include "policies/lattice_requirement.hpp"
@@ -29,6 +38,7 @@ class ConePolicy final : public Policy {
  private:
   LatticeStep steps_;
   RowSweep sweep_;
+  std::optional<OpenSweepGrid> open_;  // set in open space
 };
 
 }  // namespace olfsearch::policies

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 #include "plume/observation.hpp"
 
@@ -20,12 +21,23 @@ PrunedPolicy::PrunedPolicy() {
 }
 
 void PrunedPolicy::reset(const EpisodeStart& start) {
-  const plume::PlumeParams& plume = require_lattice(start.world, kName).params();
   threshold_ = get("p_c");
   log_inverse_threshold_ = threshold_ > 0.0 ? -std::log(threshold_) : std::numeric_limits<double>::infinity();
+  sweep_ = RowSweep();
+  open_.reset();
+  if (start.world != nullptr && !is_lattice(start.world) && start.world->wind()) {
+    const auto transport = start.world->transport();
+    if (!transport || !(transport->wind_speed > 0.0)) {
+      throw std::invalid_argument("policy 'pruned' needs the transport of world '" + start.world->name() + "'");
+    }
+    open_.emplace(*start.world, start.position, kName);
+    drift_ = 0.0;
+    variance_ = 2.0 * transport->diffusion_length();
+    return;
+  }
+  const plume::PlumeParams& plume = require_lattice(start.world, kName).params();
   drift_ = plume.drift();
   variance_ = plume.variance_per_step();
-  sweep_ = RowSweep();
 }
 
 RowSpan PrunedPolicy::span(plume::Site vertex, int k) const {
@@ -50,6 +62,13 @@ RowSpan PrunedPolicy::span(plume::Site vertex, int k) const {
 }
 
 Decision PrunedPolicy::act(const Knowledge& k) {
+  if (open_) {
+    if (k.observation.is_hit()) sweep_.restart(k.position);
+    const plume::Site p = sweep_.vertex();
+    const auto step = sweep_.next(k.position, [this, p](int row) { return open_->clip(span(p, row), p.y - row); });
+    if (!step) return Decision::surrender();
+    return Decision::go(open_->move(*step));
+  }
   if (k.observation.is_hit()) sweep_.restart(plume::patch_origin(k.position, k.observation));
   const plume::Site p = sweep_.vertex();
   const auto step = sweep_.next(k.position, [this, p](int row) { return span(p, row); });

@@ -12,7 +12,15 @@
 //
 // p_c = 0 keeps the whole cone (the region is unbounded): pruned:p_c=0 is `cone`.
 // p_c >= 1 / sqrt(4 pi D) (0.489 at D = 1/3) leaves row 1 empty: only P is visited.
+//
+// In open space (a world with a wind toward +y that is not the lattice; `cone`'s open form,
+// policies/cone.hpp): the vertex is the hit's site, the rows are entered straight upwind
+// and clipped to the grid, and the region's width comes from the world's transport
+// (plume::World::transport()): the crosswind variance of the plume grows by 2 D / V per
+// cell downwind, without drift, so the rule reads (x - xP)^2 <= 4 (D / V) k ln(1 / (p_c
+// sqrt(4 pi (D / V) k))). It gives up when the region or the grid ends.
 
+#include <optional>
 #include <string_view>
 
 #include "policies/lattice_requirement.hpp"
@@ -50,6 +58,7 @@ class PrunedPolicy final : public Policy {
   double log_inverse_threshold_ = 0.0;    // ln(1 / p_c), +inf for p_c = 0
   double drift_ = 0.0;                    // v = pR - pL
   double variance_ = 2.0 / 3.0;           // s2, the variance of the x increment per step
+  std::optional<OpenSweepGrid> open_;     // set in open space
 };
 
 }  // namespace olfsearch::policies

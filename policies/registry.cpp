@@ -5,7 +5,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "policies/cast_and_surge.hpp"
 #include "policies/cone.hpp"
+#include "policies/counterturning.hpp"
 #include "policies/greedy.hpp"
 #include "policies/infotaxis.hpp"
 #include "policies/max_likelihood.hpp"
@@ -34,6 +36,8 @@ Registry builtin_registry() {
   registry.add<MostLikelyPolicy>();
   registry.add<ThompsonPolicy>();
   registry.add<RandomWalkPolicy>();
+  registry.add<CounterturningPolicy>();
+  registry.add<CastAndSurgePolicy>();
   return registry;
 }
 

@@ -60,7 +60,12 @@ TEST(WindyMeanHits, TheTwoDimensionalKernelMatchesItsFormula) {
 
 TEST(WindyMeanHits, HitsAreLikelierDownwindThanUpwind) {
   const WindyParams p;
-  for (int k = 1; k < 10; ++k) EXPECT_GT(windy_mean_hits(p, {0, k, 0}), 10.0 * windy_mean_hits(p, {0, -k, 0}));
+  // At the same distance k downwind and upwind of the source the rates differ by the
+  // advection factor alone, exp(V_bar k).
+  for (int k = 1; k < 10; ++k) {
+    const double ratio = windy_mean_hits(p, {0, k, 0}) / windy_mean_hits(p, {0, -k, 0});
+    EXPECT_NEAR(ratio, std::exp(2.0 * k), 1e-12 * std::exp(2.0 * k)) << k;
+  }
 }
 
 TEST(WindyParams, RefinementKeepsThePhysicalSearch) {

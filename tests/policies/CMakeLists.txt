@@ -10,3 +10,8 @@ foreach(unit posterior_moves greedy mean_distance voting most_likely thompson ra
 endforeach()
 # The contract of every registered policy, run through the episode loop of eval/.
 olfsearch_test(policies_conformance_test SOURCES conformance_test.cpp DEPENDS olfsearch::eval)
+# The wind-steered policies, on fixed hit sequences.
+foreach(unit counterturning cast_and_surge)
+  olfsearch_test(policies_${unit}_test SOURCES ${unit}_test.cpp DEPENDS olfsearch::policies)
+endforeach()
+olfsearch_test(policies_open_sweep_test SOURCES open_sweep_test.cpp DEPENDS olfsearch::eval)

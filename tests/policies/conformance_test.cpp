@@ -20,8 +20,10 @@
 #include "eval/episode.hpp"
 #include "eval/evaluator.hpp"
 #include "eval/isotropic_scenario.hpp"
+#include "eval/windy_scenario.hpp"
 #include "eval/scenario.hpp"
 #include "plume/isotropic_world.hpp"
+#include "plume/windy_world.hpp"
 #include "policies/registry.hpp"
 
 namespace olfsearch::policies {
@@ -43,6 +45,16 @@ eval::Scenario isotropic(int dims, double lambda, int grid, long max_steps) {
   return eval::make_isotropic_scenario(config);
 }
 
+// The windy benchmark on a small grid (21 x 41 cells, the published wind).
+eval::Scenario windy(long max_steps) {
+  eval::WindyScenarioConfig config;
+  config.model.width = 21;
+  config.model.length = 41;
+  config.model.start = {10, 33, 0};
+  config.max_steps = max_steps;
+  return eval::make_windy_scenario(config);
+}
+
 // The policies that refuse a world, and why.
 const std::set<std::string>& lattice_refusals() {
   // They weigh the distance to the source, which means nothing for the sources a lattice
@@ -51,8 +63,15 @@ const std::set<std::string>& lattice_refusals() {
   return names;
 }
 const std::set<std::string>& isotropic_refusals() {
-  // They read the wind direction of a lattice hit, which the isotropic world has not.
-  static const std::set<std::string> names{"passive", "cone", "pruned"};
+  // They steer by the wind (passive reads a lattice hit's direction), which the isotropic
+  // world has not.
+  static const std::set<std::string> names{"passive", "cone", "pruned", "counterturning", "cast-and-surge"};
+  return names;
+}
+
+const std::set<std::string>& windy_refusals() {
+  // It reads a lattice hit's direction, which a Poisson hit count has not.
+  static const std::set<std::string> names{"passive"};
   return names;
 }
 
@@ -71,6 +90,7 @@ class PolicyConformance : public ::testing::TestWithParam<std::string> {
   std::unique_ptr<Policy> make() const { return builtin_registry().create(GetParam()); }
   bool runs_on_lattice() const { return lattice_refusals().count(GetParam()) == 0; }
   bool runs_on_isotropic() const { return isotropic_refusals().count(GetParam()) == 0; }
+  bool runs_on_windy() const { return windy_refusals().count(GetParam()) == 0; }
 };
 
 #define SKIP_UNLESS(runs, world) \
@@ -91,6 +111,36 @@ TEST_P(PolicyConformance, RefusesExactlyTheWorldsItDeclares) {
   };
   check(lattice({0, 8}, 100), runs_on_lattice());
   check(isotropic(2, 1.0, 0, 100), runs_on_isotropic());
+  check(windy(100), runs_on_windy());
+}
+
+TEST_P(PolicyConformance, MakesOnlyLegalWindyMovesAndNeverFails) {
+  SKIP_UNLESS(runs_on_windy(), "windy");
+  const eval::Scenario scenario = windy(300);
+  const auto& world = dynamic_cast<const plume::WindyWorld&>(*scenario.world);
+  auto policy = make();
+  for (std::uint64_t i = 0; i < 6; ++i) {
+    eval::Trajectory t;
+    const eval::EpisodeRecord r = eval::run_episode(scenario, *policy, 7, i, &t);
+    ASSERT_NE(r.status, eval::EpisodeStatus::error) << r.error;
+    ASSERT_EQ(static_cast<long>(t.points.size()), r.steps + 1);
+    for (std::size_t k = 1; k < t.points.size(); ++k) {
+      EXPECT_TRUE(world.contains(t.points[k].position)) << plume::to_string(t.points[k].position);
+      EXPECT_LE((t.points[k].position - t.points[k - 1].position).manhattan(), 1) << "at " << k;
+    }
+  }
+}
+
+TEST_P(PolicyConformance, ResetRestoresAFreshWindyEpisode) {
+  SKIP_UNLESS(runs_on_windy(), "windy");
+  const eval::Scenario scenario = windy(1000);
+  eval::Trajectory expected;
+  const eval::EpisodeRecord first = eval::run_episode(scenario, *make(), 11, 5, &expected);
+  auto used = make();
+  for (std::uint64_t i = 0; i < 5; ++i) eval::run_episode(scenario, *used, 11, i);
+  eval::Trajectory again;
+  EXPECT_EQ(eval::run_episode(scenario, *used, 11, 5, &again), first);
+  expect_same(again, expected);
 }
 
 TEST_P(PolicyConformance, MakesOnlyLegalLatticeMovesAndNeverFails) {
@@ -167,6 +217,10 @@ const std::map<std::string, double>& miss_allowances() {
       {"greedy", 0.25},
       {"thompson", 0.53},
       {"voting", 0.65},
+      // Its amplitude c sqrt(D y / V) is narrower than the lattice's cone |x| <= y, so it
+      // passes the source's row off to the side: 0.230 over 1000 episodes (seed 3), plus
+      // five standard errors.
+      {"counterturning", 0.30},
   };
   return allowances;
 }
