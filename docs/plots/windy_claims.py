@@ -32,15 +32,24 @@ def main(directory, out):
 
     keep = progress["count"] >= min_count
     lag, upwind = progress["lag"][keep], progress["upwind"][keep]
-    velocity = np.gradient(upwind, lag)
+    # The path between hits is a staircase (one cell upwind per turn), so the velocity is
+    # the slope between lags about 25% apart, not between neighbours.
+    picks = [0]
+    for i in range(1, len(lag)):
+        if lag[i] >= 1.25 * lag[picks[-1]]:
+            picks.append(i)
+    picks = np.array(picks)
+    mid = np.sqrt(lag[picks[1:]] * lag[picks[:-1]])
+    slope = np.diff(upwind[picks]) / np.diff(lag[picks])
     a = ax[0, 0]
-    ok = velocity > 0
-    a.loglog(lag[ok], velocity[ok], ".", ms=3, label="d<y>/dt, measured")
+    ok = slope > 0
+    a.loglog(mid[ok], slope[ok], "o", ms=3, label="d<y>/dt, measured")
+    velocity = slope
     fit = claims.get("upwind_velocity")
     if fit:
         e = fit["exponent"]
         a.loglog(lag, (1 + e) * fit["prefactor"] * lag ** e, "-", label=f"fit: t^({e:.3f})")
-    a.loglog(lag, velocity[ok][0] * (lag / lag[ok][0]) ** (-1 / 3), "--", label="paper: t^(-1/3)")
+    a.loglog(mid, slope[ok][-1] * (mid / mid[ok][-1]) ** (-1 / 3), "--", label="paper: t^(-1/3)")
     a.set_xlabel("steps since the last encounter, t")
     a.set_ylabel("upwind velocity (cells / step)")
     a.set_title("(a) upwind velocity")
