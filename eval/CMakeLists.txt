@@ -5,6 +5,7 @@ olfsearch_module(eval
     episode_record.cpp
     scenario.cpp
     isotropic_scenario.cpp
+    windy_scenario.cpp
     episode.cpp
     worker_pool.cpp
     evaluator.cpp

@@ -7,6 +7,7 @@ olfsearch_module(inference
     move_evaluation.cpp
     entropy_kernel.cpp
     distance_look.cpp
+    windy_likelihood.cpp
   DEPENDS
     olfsearch::plume)
 

@@ -19,5 +19,8 @@ olfsearch_module(policies
     space_aware_infotaxis.cpp
     alpha_vector_solution.cpp
     alpha_vector_policy.cpp
+    wind_frame.cpp
+    counterturning.cpp
+    cast_and_surge.cpp
   DEPENDS
     olfsearch::inference)

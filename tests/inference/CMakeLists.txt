@@ -7,3 +7,5 @@ olfsearch_test(inference_isotropic_likelihood_test SOURCES isotropic_likelihood_
                DEPENDS olfsearch::inference olfsearch_test_support)
 # The expected-entropy kernel: every compiled variant sums alike.
 olfsearch_test(inference_entropy_kernel_test SOURCES entropy_kernel_test.cpp DEPENDS olfsearch::policies)
+olfsearch_test(inference_windy_likelihood_test SOURCES windy_likelihood_test.cpp
+               DEPENDS olfsearch::inference olfsearch_test_support)
