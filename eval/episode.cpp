@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -22,7 +23,8 @@ class EpisodeLoop {
 
   void run(std::uint64_t run_seed) {
     plume::Rng rng = plume::stream_for(run_seed, record_.index);
-    const plume::Start start = world_.first_contact(rng);
+    const std::unique_ptr<plume::EpisodePlume> plume = world_.start_episode(rng);
+    const plume::Start start = plume->first_contact(rng);
     const plume::Site source = start.source;
 
     std::optional<inference::Posterior> posterior;
@@ -63,7 +65,8 @@ class EpisodeLoop {
       if (!world_.can_reach(source, k.position)) return arrive(k, EpisodeStatus::stranded);
       if (k.step >= scenario_.max_steps) return arrive(k, EpisodeStatus::step_limit);
 
-      k.observation = world_.observe(source, k.position, rng);
+      plume->advance(rng);
+      k.observation = plume->observe(source, k.position, rng);
       if (posterior) posterior->update(k.position, k.observation);
       if (k.observation.is_hit()) {
         ++record_.hits;

@@ -2,7 +2,8 @@
 // The episode loop (DESIGN §1, §4), written once for every world and policy. It reads
 // like the reference loop of a POMDP simulator:
 //
-//   start = world.first_contact(rng)                 source, searcher r, contact
+//   plume = world.start_episode(rng)                 the plume state this episode owns
+//   start = plume.first_contact(rng)                 source, searcher r, contact
 //   belief = scenario.belief->prior(start)           only if the policy needs a posterior
 //   policy.reset(start)
 //   loop:
@@ -13,8 +14,11 @@
 //     r == source             -> found
 //     !world.can_reach(source, r) -> stranded
 //     steps == max_steps      -> step_limit
-//     o = world.observe(source, r, rng); belief.update(r, o); remember the last hit
+//     plume.advance(rng); o = plume.observe(source, r, rng)   one time step per move
+//     belief.update(r, o); remember the last hit
 //
+// A stateless world's plume is the world itself (plume::StatelessPlume), which draws
+// nothing to start and nothing to advance, so its episodes are those of the world alone.
 // Every draw of the world comes from stream_for(run_seed, index): episode i of a run is
 // the same whatever the thread, rank or order. The policy's own draws (if any) come from
 // EpisodeStart::seed, a separate value derived from the same pair, so that the world's

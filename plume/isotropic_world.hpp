@@ -49,7 +49,7 @@ class IsotropicWorld final : public World {
   int grid_size() const { return params_.grid_size; }
   int hit_levels() const { return params_.hit_levels; }
   Site centre() const;
-  bool contains(Site s) const;
+  bool contains(Site s) const override;
   // The law first_contact() draws h0 from (entry 0 is 0).
   const std::vector<double>& initial_hit_law() const { return initial_law_; }
   // A source drawn from the prior after a first hit h0 (1 .. H - 1) at the centre; the

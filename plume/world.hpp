@@ -6,6 +6,8 @@
 //
 // A world is immutable after construction and shared by the threads of a run; every
 // random draw comes from the Rng handed in, so a world is deterministic given its stream.
+// A world whose plume has a state (filaments, a recorded movie: DESIGN §8) keeps that
+// state in an EpisodePlume that each episode owns, created from the episode's stream.
 
 #include <memory>
 #include <optional>
@@ -25,6 +27,23 @@ struct Start {
   Site source;
   Site searcher;
   Observation contact;
+};
+
+// The plume as one episode sees it: the state the episode owns (puff positions, the
+// wind's phase, the movie's frame). The episode loop talks only to this: first_contact()
+// once, then, after every move, advance() by one time step and observe() at the new site.
+// Not shared between threads.
+class EpisodePlume {
+ public:
+  virtual ~EpisodePlume() = default;
+  // Draws the hidden source, the start and the first contact (a stateful plume runs
+  // until the contact happens).
+  virtual Start first_contact(Rng& rng) = 0;
+  // One time step of the plume: the move the searcher has just made took that long.
+  virtual void advance(Rng& rng) = 0;
+  // What the searcher senses at `searcher` now; does not advance time, so a measurement
+  // may observe one instant at many sites.
+  virtual Observation observe(Site source, Site searcher, Rng& rng) = 0;
 };
 
 class World {
@@ -51,6 +70,18 @@ class World {
   // Draws what the searcher senses at `searcher` when the source is at `source` (the
   // searcher is not on the source: that ends the episode before any observation).
   virtual Observation observe(Site source, Site searcher, Rng& rng) const = 0;
+
+  // The plume state of one episode, drawn from the episode's stream `rng` before
+  // first_contact(). A stateless world (the lattice, the Poisson worlds) draws nothing
+  // here and hands back a StatelessPlume that forwards to first_contact() and observe()
+  // above and never advances, so its episodes are draw for draw those of the world alone.
+  // A stateful world overrides this; its first_contact() and observe() above then answer
+  // for a fresh plume of their own (a throwaway start, a single look).
+  virtual std::unique_ptr<EpisodePlume> start_episode(Rng& rng) const;
+
+  // Whether `s` is a site the searcher can stand on (a bounded world's grid); sites
+  // outside cannot be observed from. Unbounded worlds hold every site.
+  virtual bool contains(Site /*s*/) const { return true; }
 
   // Whether a searcher at `from` can still reach `source` under the move rules. The
   // lattice searcher never moves downwind, so once it is upwind of the source's row the
@@ -81,5 +112,21 @@ class World {
     return {dy + dz, 0};
   }
 };
+
+// The episode plume of a stateless world: the world itself, with nothing to advance.
+class StatelessPlume final : public EpisodePlume {
+ public:
+  explicit StatelessPlume(const World& world) : world_(world) {}
+  Start first_contact(Rng& rng) override { return world_.first_contact(rng); }
+  void advance(Rng& /*rng*/) override {}
+  Observation observe(Site source, Site searcher, Rng& rng) override { return world_.observe(source, searcher, rng); }
+
+ private:
+  const World& world_;
+};
+
+inline std::unique_ptr<EpisodePlume> World::start_episode(Rng& /*rng*/) const {
+  return std::make_unique<StatelessPlume>(*this);
+}
 
 }  // namespace olfsearch::plume
