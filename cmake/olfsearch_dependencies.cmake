@@ -18,6 +18,10 @@ olfsearch_require(CLI11_FOUND "CLI11" "libcli11-dev")
 find_package(nlohmann_json 3 QUIET)
 olfsearch_require(nlohmann_json_FOUND "nlohmann-json" "nlohmann-json3-dev")
 find_package(Threads REQUIRED)
+# FindHDF5 compiles a C probe of the library.
+enable_language(C)
+find_package(HDF5 QUIET COMPONENTS C)
+olfsearch_require(HDF5_FOUND "HDF5" "libhdf5-dev")
 
 find_path(PCG_INCLUDE_DIR pcg_random.hpp)
 olfsearch_require(PCG_INCLUDE_DIR "PCG random engines" "libpcg-cpp-dev")

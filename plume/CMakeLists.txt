@@ -11,5 +11,13 @@ olfsearch_module(plume
     lattice_world.cpp
     isotropic_model.cpp
     isotropic_world.cpp
+    filament_params.cpp
+    filament_plume.cpp
+    filament_world.cpp
+    filament_movie.cpp
+    movie_file.cpp
+    movie_world.cpp
   DEPENDS
     Eigen3::Eigen Boost::headers olfsearch_pcg)
+# Recorded plume movies (plume/movie_file.hpp) are HDF5 files.
+target_link_libraries(olfsearch_plume PRIVATE HDF5::HDF5)

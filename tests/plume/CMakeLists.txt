@@ -5,3 +5,7 @@ endforeach()
 foreach(unit isotropic_model isotropic_world)
   olfsearch_test(plume_${unit}_test SOURCES ${unit}_test.cpp DEPENDS olfsearch::plume olfsearch_test_support)
 endforeach()
+# The worlds whose plume has a state: the filament plume and recorded movies.
+foreach(unit filament_plume movie_file)
+  olfsearch_test(plume_${unit}_test SOURCES ${unit}_test.cpp DEPENDS olfsearch::plume olfsearch_test_support)
+endforeach()
