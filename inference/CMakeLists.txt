@@ -4,5 +4,6 @@ olfsearch_module(inference
     lattice_likelihood.cpp
     posterior.cpp
     isotropic_likelihood.cpp
+    measured_likelihood.cpp
   DEPENDS
     olfsearch::plume)

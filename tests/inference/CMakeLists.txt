@@ -5,3 +5,5 @@ foreach(unit likelihood lattice_likelihood posterior posterior_predictive)
 endforeach()
 olfsearch_test(inference_isotropic_likelihood_test SOURCES isotropic_likelihood_test.cpp
                DEPENDS olfsearch::inference olfsearch_test_support)
+olfsearch_test(inference_measured_likelihood_test SOURCES measured_likelihood_test.cpp
+               DEPENDS olfsearch::inference olfsearch_test_support)
