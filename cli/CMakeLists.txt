@@ -10,7 +10,9 @@ add_executable(olfsearch
   batch_recorder.cpp
   report_command.cpp
   scaling_command.cpp
-  reproduce_command.cpp)
+  reproduce_command.cpp
+  stateful_options.cpp
+  likelihood_command.cpp)
 target_link_libraries(olfsearch PRIVATE olfsearch::eval CLI11::CLI11)
 # reproduce finds the plotting script in this source tree when it is not installed beside it.
 target_compile_definitions(olfsearch PRIVATE OLFSEARCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -22,5 +22,6 @@ void add_tune_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_scaling_command(CLI::App& app);
 void add_reproduce_command(CLI::App& app);
+void add_likelihood_command(CLI::App& app);
 
 }  // namespace olfsearch::cli

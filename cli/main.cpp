@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   olfsearch::cli::add_report_command(app);
   olfsearch::cli::add_scaling_command(app);
   olfsearch::cli::add_reproduce_command(app);
+  olfsearch::cli::add_likelihood_command(app);
 
   try {
     app.parse(argc, argv);

@@ -106,6 +106,17 @@ eval::Scenario ScenarioOptions::scenario() const {
       if (f != nullptr && f->count() > 0) throw UsageError(f->get_name() + " does not apply to --model " + model + why);
     }
   };
+  if (model == "filament" || model == "movie") {
+    refuse(lattice_flags, " (it belongs to --model lattice)");
+    refuse(isotropic_flags, " (it belongs to --model isotropic)");
+    if (model == "filament" && !stateful.movie.empty()) {
+      throw UsageError("--movie does not apply to --model filament here (it is the input of --model movie)");
+    }
+    StatefulPlumeOptions o = stateful;
+    if (max_steps_flag != nullptr && max_steps_flag->count() > 0) o.max_steps = max_steps;
+    return o.scenario(model);
+  }
+  stateful.refuse_all(model);
   if (model == "lattice") {
     refuse(isotropic_flags, " (it belongs to --model isotropic)");
     return eval::make_lattice_scenario(config());
@@ -115,7 +126,7 @@ eval::Scenario ScenarioOptions::scenario() const {
                           "likelihood is the model's own");
     return eval::make_isotropic_scenario(isotropic_config());
   }
-  throw UsageError("--model expects lattice or isotropic, got '" + model + "'");
+  throw UsageError("--model expects lattice, isotropic, filament or movie, got '" + model + "'");
 }
 
 std::uint64_t BatchOptions::episode_count() const { return parse_unsigned(episodes, "--episodes", 1); }
@@ -142,11 +153,13 @@ eval::EvaluatorOptions BatchOptions::evaluator_options(const std::string& label)
 void add_scenario_options(CLI::App& command, ScenarioOptions& options) {
   command
       .add_option("--model", options.model,
-                  "World: lattice (the paper's plume) or isotropic (the Poisson-hit benchmark of Loisy & Eloy "
-                  "2022; alone it means --dims 2 --lambda 1 --intensity 2)")
+                  "World: lattice (the paper's plume), isotropic (the Poisson-hit benchmark of Loisy & Eloy "
+                  "2022; alone it means --dims 2 --lambda 1 --intensity 2), filament (a puff plume, docs/turbulence.md) "
+                  "or movie (a recorded plume, --movie FILE)")
       ->capture_default_str();
-  command.add_option("--max-steps", options.max_steps, "Step limit per episode (censored beyond)")
-      ->capture_default_str();
+  options.max_steps_flag =
+      command.add_option("--max-steps", options.max_steps, "Step limit per episode (censored beyond)")
+          ->capture_default_str();
   options.lattice_flags = {
       command.add_option("--start", options.start,
                          "Lattice: start X,Y (downwind of the source at 0,0: Y >= 1); required for --model lattice"),
@@ -158,6 +171,7 @@ void add_scenario_options(CLI::App& command, ScenarioOptions& options) {
                       "Lattice: rows of the prior upwind of the first contact (0: twice Y)")
           ->capture_default_str(),
   };
+  add_stateful_plume_options(command, options.stateful, false);
   options.isotropic_flags = {
       command.add_option("--dims", options.dims, "Isotropic: dimensions, 1, 2 or 3 (default 2)"),
       command.add_option("--lambda", options.lambda,

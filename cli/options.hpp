@@ -16,6 +16,7 @@
 #include "eval/isotropic_scenario.hpp"
 #include "eval/report.hpp"
 #include "eval/scenario.hpp"
+#include "cli/stateful_options.hpp"
 #include "plume/site.hpp"
 
 namespace olfsearch::cli {
@@ -54,6 +55,12 @@ struct ScenarioOptions {
   // The options of each model as registered, to tell whether one was given.
   std::vector<const CLI::Option*> lattice_flags;
   std::vector<const CLI::Option*> isotropic_flags;
+
+  // The worlds whose plume has a state: --model filament, --model movie --movie FILE
+  // (cli/stateful_options.hpp). Their step limit defaults to
+  // eval::kDefaultFilamentMaxSteps unless --max-steps is given.
+  StatefulPlumeOptions stateful;
+  const CLI::Option* max_steps_flag = nullptr;
 
   bool isotropic() const;
   // Validated values of the lattice; throws UsageError or std::invalid_argument with the

@@ -14,7 +14,11 @@
 
 #include "cli/command.hpp"
 #include "cli/options.hpp"
+#include "cli/stateful_options.hpp"
+#include "eval/filament_scenario.hpp"
 #include "plume/brute_force_plume.hpp"
+#include "plume/filament_movie.hpp"
+#include "plume/movie_file.hpp"
 #include "plume/lattice_law.hpp"
 #include "plume/plume_params.hpp"
 #include "plume/random.hpp"
@@ -32,7 +36,64 @@ struct PlumeOptions {
   std::string wind;  // empty: the default 1/3 each
   std::string decay = "0";
   std::string stall = "0";
+  // `--model filament --movie FILE`: record the filament plume as a movie instead.
+  std::string model = "lattice";
+  std::string frames = "200";
+  StatefulPlumeOptions filament;
 };
+
+// The movie for plots without an HDF5 reader: per cell (x, y from the source), the first
+// frame's concentration and the mean over the frames.
+void write_frames_csv(const plume::Movie& movie, std::ofstream& out, const std::string& path) {
+  out << "x,y,first,mean\n";
+  for (int row = 0; row < movie.rows; ++row) {
+    for (int column = 0; column < movie.columns; ++column) {
+      double sum = 0.0;
+      for (int f = 0; f < movie.frames; ++f) sum += movie.at(f, row, column);
+      out << column - movie.source[0] << ',' << row - movie.source[1] << ',' << movie.at(0, row, column) << ','
+          << sum / movie.frames << '\n';
+    }
+  }
+  out.close();
+  if (!out) throw UsageError("writing the frames to '" + path + "' failed");
+}
+
+// Records `frames` frames of the filament plume over its arena into an HDF5 movie.
+void run_filament_movie(const PlumeOptions& o, std::ostream& out) {
+  if (!o.rows.empty() || !o.wind.empty()) {
+    throw UsageError("--rows and --wind belong to the lattice plume; --model filament writes --movie FILE");
+  }
+  if (o.filament.movie.empty()) throw UsageError("--model filament here writes a movie: give --movie FILE");
+  if (!o.filament.table.empty() || !o.filament.iso_lambda.empty() || !o.filament.iso_intensity.empty()) {
+    throw UsageError("--table, --iso-lambda and --iso-intensity set a posterior; the plume command has none");
+  }
+  const int frames = static_cast<int>(parse_integer(o.frames, "--frames", 1, 1'000'000));
+  const std::uint64_t seed = parse_unsigned(o.seed, "--seed", 0);
+  StatefulPlumeOptions options = o.filament;
+  options.movie.clear();
+  const eval::FilamentScenarioConfig c = options.filament_config();
+  const plume::Arena arena = c.arena();
+  const long cells = static_cast<long>(arena.hi.x - arena.lo.x + 1) * (arena.hi.y - arena.lo.y + 1);
+  if (cells * frames > (1L << 30)) throw UsageError("the movie would hold more than 2^30 values; fewer --frames");
+  // Opened first, so that an unwritable path is refused before the run, not after it.
+  std::ofstream csv;
+  if (!o.csv.empty()) {
+    csv.open(o.csv);
+    if (!csv) throw UsageError("--csv: cannot write '" + o.csv + "'");
+  }
+  plume::Rng rng(seed);
+  const plume::Movie movie = plume::record_filament_movie(c.plume, arena, frames, rng);
+  if (csv.is_open()) write_frames_csv(movie, csv, o.csv);
+  try {
+    plume::write_movie(movie, o.filament.movie);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(std::string("--movie: ") + e.what());
+  }
+  out << "filament plume movie: " << movie.frames << " frames of " << movie.columns << " x " << movie.rows
+      << " cells of " << movie.grid_spacing << " m, " << movie.frame_interval << " s apart, source at cell ("
+      << movie.source[0] << ", " << movie.source[1] << "), seed " << seed << "; written to " << o.filament.movie
+      << '\n';
+}
 
 void write_snapshot(const plume::BruteForcePlume& plume, std::ofstream& out,
                     const std::string& path) {
@@ -44,6 +105,10 @@ void write_snapshot(const plume::BruteForcePlume& plume, std::ofstream& out,
 }
 
 void run_plume(const PlumeOptions& o, std::ostream& out) {
+  if (o.model == "filament") return run_filament_movie(o, out);
+  if (o.model != "lattice") throw UsageError("plume runs --model lattice or filament, got '" + o.model + "'");
+  o.filament.refuse_all("lattice");
+  if (o.rows.empty()) throw UsageError("the lattice plume needs --rows N");
   const int n = static_cast<int>(parse_integer(o.rows, "--rows", 1, 100000));
   const long steps_count = static_cast<long>(parse_integer(o.steps, "--steps", 1, 1'000'000'000));
   const std::uint64_t seed = parse_unsigned(o.seed, "--seed", 0);
@@ -158,11 +223,16 @@ void add_plume_command(CLI::App& app) {
       "plume",
       "Run the brute-force plume to stationarity: snapshot (--csv) and the profile at row N");
   cmd->add_option("--rows", options->rows,
-                  "Rows 0..N downwind of the source (1..100000); the profile is at row N")
-      ->required();
+                  "Lattice: rows 0..N downwind of the source (1..100000); the profile is at row N (required)");
+  cmd->add_option("--model", options->model, "lattice (the brute-force plume) or filament (writes --movie FILE)")
+      ->capture_default_str();
+  cmd->add_option("--frames", options->frames, "Filament: frames of the movie, one per time step")
+      ->capture_default_str();
+  add_stateful_plume_options(*cmd, options->filament, false);
   cmd->add_option(
       "--csv", options->csv,
-      "Write the stationary snapshot: one line per patch, columns x,y,dx (dx = its last x step)");
+      "Lattice: write the stationary snapshot, one line per patch, columns x,y,dx (dx = its last x step); "
+      "filament: the movie's first frame and mean, columns x,y,first,mean");
   cmd->add_option("--seed", options->seed, "Seed of the plume's random stream")
       ->capture_default_str();
   cmd->add_option("--steps", options->steps, "Time steps averaged for the profile at row N")

@@ -3,6 +3,9 @@ olfsearch_module(eval
     episode_record.cpp
     scenario.cpp
     isotropic_scenario.cpp
+    arena_belief.cpp
+    filament_scenario.cpp
+    movie_scenario.cpp
     survival_estimator.cpp
     episode.cpp
     evaluator.cpp

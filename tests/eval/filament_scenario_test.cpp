@@ -1,0 +1,127 @@
+#include "eval/filament_scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <unistd.h>
+
+#include "eval/evaluator.hpp"
+#include "eval/movie_scenario.hpp"
+#include "inference/measured_likelihood.hpp"
+#include "plume/filament_movie.hpp"
+#include "plume/movie_file.hpp"
+#include "policies/registry.hpp"
+
+namespace olfsearch::eval {
+namespace {
+
+std::filesystem::path scratch(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("olfsearch_filament_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return dir / name;
+}
+
+// A small arena and a near start, so that a test episode is short.
+FilamentScenarioConfig small() {
+  FilamentScenarioConfig c;
+  c.arena_half_width = 1.0;
+  c.arena_upwind = 0.3;
+  c.arena_downwind = 2.0;
+  c.start_downwind = 1.0;
+  c.max_steps = 150;
+  return c;
+}
+
+std::string measured_table(const FilamentScenarioConfig& c) {
+  const auto world = make_filament_world(c);
+  inference::MeasureOptions o;
+  o.box = {plume::Site{} - world->arena().hi, plume::Site{} - world->arena().lo};
+  o.hit_levels = c.plume.hit_levels;
+  o.episodes = 4;
+  o.looks = 5;
+  const auto path = scratch("filament_table.txt");
+  inference::write_likelihood_table(inference::measure_likelihood(*world, o), path.string());
+  return path.string();
+}
+
+TEST(FilamentScenarioConfig, WritesItsValuesAndReadsThemBack) {
+  FilamentScenarioConfig c = small();
+  c.plume.meander_amplitude = 0.2;
+  c.belief.isotropic_lambda = 7.0;
+  const FilamentScenarioConfig back = filament_scenario_config(to_json(c));
+  EXPECT_EQ(to_json(back), to_json(c));
+  EXPECT_EQ(back.start(), (plume::Site{0, 20, 0}));
+  c.belief.table = "t.txt";
+  EXPECT_EQ(filament_scenario_config(to_json(c)).belief.table, "t.txt");
+  EXPECT_THROW(filament_scenario_config({{"world", "lattice"}}), std::invalid_argument);
+  c.start_downwind = 50.0;  // outside the arena
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+}
+
+TEST(FilamentScenario, GivesTheSameRecordsWithOneAndTwoThreads) {
+  const Scenario s = make_filament_scenario(small());
+  const auto policy = policies::builtin_registry().create("infotaxis");
+  EvaluatorOptions one;
+  one.seed = 5;
+  one.threads = 1;
+  EvaluatorOptions two = one;
+  two.threads = 2;
+  const Evaluation a = evaluate(s, *policy, 6, one);
+  const Evaluation b = evaluate(s, *policy, 6, two);
+  EXPECT_EQ(a.records, b.records);
+  for (const EpisodeRecord& r : a.records) EXPECT_NE(r.status, EpisodeStatus::error) << r.error;
+}
+
+TEST(MovieScenario, GivesTheSameRecordsWithOneAndTwoThreads) {
+  const FilamentScenarioConfig f = small();
+  plume::Rng rng(2);
+  const auto path = scratch("movie.h5");
+  plume::write_movie(plume::record_filament_movie(f.plume, f.arena(), 300, rng), path.string());
+  MovieScenarioConfig c;
+  c.movie = path.string();
+  c.start = {0, 20, 0};
+  c.max_steps = 150;
+  const Scenario s = make_movie_scenario(c);
+  const auto policy = policies::builtin_registry().create("max-likelihood");
+  EvaluatorOptions one;
+  one.seed = 9;
+  one.threads = 1;
+  EvaluatorOptions two = one;
+  two.threads = 2;
+  const Evaluation a = evaluate(s, *policy, 8, one);
+  const Evaluation b = evaluate(s, *policy, 8, two);
+  EXPECT_EQ(a.records, b.records);
+  for (const EpisodeRecord& r : a.records) EXPECT_NE(r.status, EpisodeStatus::error) << r.error;
+  EXPECT_EQ(movie_scenario_config(s.to_json()).movie, c.movie);
+}
+
+TEST(FilamentScenario, EveryPosteriorPolicyRunsWithTheMeasuredTableAndWithTheIsotropicFormula) {
+  FilamentScenarioConfig measured = small();
+  measured.max_steps = 40;
+  measured.belief.table = measured_table(measured);
+  FilamentScenarioConfig formula = small();
+  formula.max_steps = 40;
+  const policies::Registry registry = policies::builtin_registry();
+  int posterior_policies = 0;
+  for (const FilamentScenarioConfig& c : {measured, formula}) {
+    const Scenario s = make_filament_scenario(c);
+    EXPECT_NE(s.belief->describe().find(c.belief.measured() ? "measured table" : "isotropic formula"),
+              std::string::npos);
+    for (const std::string& name : registry.names()) {
+      const auto policy = registry.create(name);
+      if (policy->needs() != policies::BeliefNeed::posterior) continue;
+      ++posterior_policies;
+      EvaluatorOptions o;
+      o.seed = 3;
+      o.threads = 1;
+      const Evaluation e = evaluate(s, *policy, 2, o);
+      for (const EpisodeRecord& r : e.records) {
+        EXPECT_NE(r.status, EpisodeStatus::error) << name << " with " << c.belief.name() << ": " << r.error;
+      }
+    }
+  }
+  EXPECT_GE(posterior_policies, 10);
+}
+
+}  // namespace
+}  // namespace olfsearch::eval
