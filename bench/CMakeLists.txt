@@ -7,5 +7,6 @@ add_executable(olfsearch_bench
   policies_bench.cpp
   infotaxis_bench.cpp
   isotropic_bench.cpp
+  filament_bench.cpp
   eval_bench.cpp)
 target_link_libraries(olfsearch_bench PRIVATE olfsearch::eval benchmark::benchmark benchmark::benchmark_main)
