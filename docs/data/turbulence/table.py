@@ -17,7 +17,7 @@ SETTINGS = [("filament_1.5", "filament, 1.5 m downwind"), ("filament_3", "filame
 
 def main():
     folder = sys.argv[1]
-    print("| world, start | policy | likelihood | episodes | found | mean steps [95% CI] | median | miss rate [95% CI] |")
+    print("| world, start | policy | likelihood | episodes | found | mean steps of the found [95% CI] | median | miss rate [95% CI] |")
     print("|---|---|---|---|---|---|---|---|")
     for prefix, label in SETTINGS:
         def order(path):
