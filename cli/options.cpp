@@ -131,6 +131,18 @@ eval::Scenario ScenarioOptions::scenario() const {
       if (f != nullptr && f->count() > 0) throw UsageError(f->get_name() + " does not apply to --model " + model + why);
     }
   };
+  if (model == "filament" || model == "movie") {
+    refuse(lattice_flags, " (it belongs to --model lattice)");
+    refuse(isotropic_flags, " (it belongs to --model isotropic)");
+    refuse(windy_flags, " (it belongs to --model windy)");
+    if (model == "filament" && !stateful.movie.empty()) {
+      throw UsageError("--movie does not apply to --model filament here (it is the input of --model movie)");
+    }
+    StatefulPlumeOptions o = stateful;
+    if (max_steps_flag != nullptr && max_steps_flag->count() > 0) o.max_steps = max_steps;
+    return o.scenario(model);
+  }
+  stateful.refuse_all(model);
   if (model == "lattice") {
     refuse(isotropic_flags, " (it belongs to --model isotropic)");
     refuse(windy_flags, " (it belongs to --model windy)");
@@ -148,7 +160,7 @@ eval::Scenario ScenarioOptions::scenario() const {
     refuse(isotropic_flags, " (it belongs to --model isotropic)");
     return eval::make_windy_scenario(windy_config());
   }
-  throw UsageError("--model expects lattice, isotropic or windy, got '" + model + "'");
+  throw UsageError("--model expects lattice, isotropic, windy, filament or movie, got '" + model + "'");
 }
 
 std::uint64_t BatchOptions::episode_count() const { return parse_unsigned(episodes, "--episodes", 1); }
@@ -177,10 +189,12 @@ void add_scenario_options(CLI::App& command, ScenarioOptions& options) {
       .add_option("--model", options.model,
                   "World: lattice (the paper's plume), isotropic (the Poisson-hit benchmark of Loisy & Eloy "
                   "2022; alone it means --dims 2 --lambda 1 --intensity 2) or windy (the windy Poisson-hit "
-                  "benchmark of Loisy & Heinonen 2023; alone it means their medium-detections setting)")
+                  "benchmark of Loisy & Heinonen 2023; alone it means their medium-detections setting), filament "
+                  "(a puff plume, docs/turbulence.md) or movie (a recorded plume, --movie FILE)")
       ->capture_default_str();
-  command.add_option("--max-steps", options.max_steps, "Step limit per episode (censored beyond)")
-      ->capture_default_str();
+  options.max_steps_flag =
+      command.add_option("--max-steps", options.max_steps, "Step limit per episode (censored beyond)")
+          ->capture_default_str();
   options.lattice_flags = {
       command.add_option("--start", options.start,
                          "Lattice: start X,Y (downwind of the source at 0,0: Y >= 1); required for --model lattice"),
@@ -192,6 +206,7 @@ void add_scenario_options(CLI::App& command, ScenarioOptions& options) {
                       "Lattice: rows of the prior upwind of the first contact (0: twice Y)")
           ->capture_default_str(),
   };
+  add_stateful_plume_options(command, options.stateful, false);
   options.isotropic_flags = {
       command.add_option("--dims", options.dims, "Isotropic: dimensions, 1, 2 or 3 (default 2)"),
       command.add_option("--lambda", options.lambda,

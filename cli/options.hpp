@@ -18,6 +18,7 @@
 #include "stats/report.hpp"
 #include "eval/scenario.hpp"
 #include "eval/windy_scenario.hpp"
+#include "cli/stateful_options.hpp"
 #include "plume/site.hpp"
 
 namespace olfsearch::cli {
@@ -68,6 +69,12 @@ struct ScenarioOptions {
   std::vector<const CLI::Option*> lattice_flags;
   std::vector<const CLI::Option*> isotropic_flags;
   std::vector<const CLI::Option*> windy_flags;
+
+  // The worlds whose plume has a state: --model filament, --model movie --movie FILE
+  // (cli/stateful_options.hpp). Their step limit defaults to
+  // eval::kDefaultFilamentMaxSteps unless --max-steps is given.
+  StatefulPlumeOptions stateful;
+  const CLI::Option* max_steps_flag = nullptr;
 
   bool isotropic() const;
   // Validated values of the lattice; throws UsageError or std::invalid_argument with the

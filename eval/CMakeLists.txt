@@ -6,6 +6,9 @@ olfsearch_module(eval
     scenario.cpp
     isotropic_scenario.cpp
     windy_scenario.cpp
+    arena_belief.cpp
+    filament_scenario.cpp
+    movie_scenario.cpp
     episode.cpp
     worker_pool.cpp
     evaluator.cpp

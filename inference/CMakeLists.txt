@@ -8,6 +8,7 @@ olfsearch_module(inference
     entropy_kernel.cpp
     distance_look.cpp
     windy_likelihood.cpp
+    measured_likelihood.cpp
   DEPENDS
     olfsearch::plume)
 

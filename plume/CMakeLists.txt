@@ -14,5 +14,13 @@ olfsearch_module(plume
     isotropic_world.cpp
     windy_model.cpp
     windy_world.cpp
+    filament_params.cpp
+    filament_plume.cpp
+    filament_world.cpp
+    filament_movie.cpp
+    movie_file.cpp
+    movie_world.cpp
   DEPENDS
     Eigen3::Eigen Boost::headers olfsearch_pcg)
+# Recorded plume movies (plume/movie_file.hpp) are HDF5 files.
+target_link_libraries(olfsearch_plume PRIVATE HDF5::HDF5)

@@ -9,3 +9,5 @@ olfsearch_test(inference_isotropic_likelihood_test SOURCES isotropic_likelihood_
 olfsearch_test(inference_entropy_kernel_test SOURCES entropy_kernel_test.cpp DEPENDS olfsearch::policies)
 olfsearch_test(inference_windy_likelihood_test SOURCES windy_likelihood_test.cpp
                DEPENDS olfsearch::inference olfsearch_test_support)
+olfsearch_test(inference_measured_likelihood_test SOURCES measured_likelihood_test.cpp
+               DEPENDS olfsearch::inference olfsearch_test_support)

@@ -90,7 +90,13 @@ def digests(binary, mpiexec, work):
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     for name in sorted(os.listdir(out)):
         path = os.path.join(out, name)
-        if name.endswith(".json"):
+        if name == "reproduction.json":
+            # One digest per experiment: an experiment added later is new, not a change.
+            with open(path) as f:
+                for experiment in strip(json.load(f))["experiments"]:
+                    found["repro/reproduction.json#" + experiment["name"]] = hashlib.sha256(
+                        json.dumps(experiment, sort_keys=True).encode()).hexdigest()
+        elif name.endswith(".json"):
             found["repro/" + name] = digest_json(path)
         elif name.endswith(".csv"):
             found["repro/" + name] = digest_csv(path)
@@ -118,10 +124,12 @@ def main():
     added = sorted(k for k in found if k not in expected)
     for k in changed:
         print(f"changed: {k}" if k in found else f"missing: {k}")
+    # Outputs that did not exist when the digests were recorded (a new experiment of the
+    # reproduction) are listed, not failed: what is compared is what existed then.
     for k in added:
         print(f"new output (not in {os.path.basename(golden)}): {k}")
-    print(f"{len(expected) - len(changed)} passed, {len(changed) + len(added)} failed")
-    return 1 if changed or added else 0
+    print(f"{len(expected) - len(changed)} passed, {len(changed)} failed")
+    return 1 if changed else 0
 
 
 if __name__ == "__main__":
