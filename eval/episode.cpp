@@ -4,6 +4,7 @@
 #include <exception>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "plume/random.hpp"
 
@@ -13,79 +14,6 @@ namespace {
 
 // Separates the policy's seed from the world's (an arbitrary odd constant).
 constexpr std::uint64_t kPolicyStreamSalt = 0x5851f42d4c957f2dULL;
-
-class EpisodeLoop {
- public:
-  EpisodeLoop(const Scenario& scenario, policies::Policy& policy, EpisodeRecord& record,
-              Trajectory* trajectory)
-      : scenario_(scenario), world_(*scenario.world), policy_(policy), record_(record), trajectory_(trajectory) {}
-
-  void run(std::uint64_t run_seed) {
-    plume::Rng rng = plume::stream_for(run_seed, record_.index);
-    const plume::Start start = world_.first_contact(rng);
-    const plume::Site source = start.source;
-
-    std::optional<inference::Posterior> posterior;
-    if (policy_.needs() == policies::BeliefNeed::posterior) {
-      if (!scenario_.belief) {
-        throw std::invalid_argument("policy '" + policy_.name() + "' needs a posterior, which world '" +
-                                    world_.name() + "' does not offer");
-      }
-      posterior.emplace(scenario_.belief->prior(start));
-    }
-    policy_.reset({&world_, start.searcher, start.contact, policy_seed(run_seed, record_.index)});
-
-    policies::Knowledge k;
-    k.world = &world_;
-    k.position = start.searcher;
-    k.observation = start.contact;
-    k.last_contact = {start.searcher, start.contact, 0};
-    k.posterior = posterior ? &*posterior : nullptr;
-    if (trajectory_) {
-      trajectory_->source = source;
-      trajectory_->points.clear();
-      trajectory_->points.push_back({0, k.position, k.observation});
-    }
-    if (k.position == source) return finish(EpisodeStatus::found);
-
-    const std::span<const plume::Move> moves = world_.moves();
-    while (true) {
-      const policies::Decision decision = policy_.act(k);
-      if (decision.give_up) return finish(EpisodeStatus::gave_up);
-      if (std::find(moves.begin(), moves.end(), decision.move) == moves.end()) {
-        throw std::invalid_argument("policy '" + policy_.name() + "' chose the move " +
-                                    plume::to_string(decision.move) + ", which world '" + world_.name() +
-                                    "' does not allow");
-      }
-      k.position = world_.apply(k.position, decision.move);
-      record_.steps = ++k.step;
-      if (k.position == source) return arrive(k, EpisodeStatus::found);
-      if (!world_.can_reach(source, k.position)) return arrive(k, EpisodeStatus::stranded);
-      if (k.step >= scenario_.max_steps) return arrive(k, EpisodeStatus::step_limit);
-
-      k.observation = world_.observe(source, k.position, rng);
-      if (posterior) posterior->update(k.position, k.observation);
-      if (k.observation.is_hit()) {
-        ++record_.hits;
-        k.last_contact = {k.position, k.observation, k.step};
-      }
-      if (trajectory_) trajectory_->points.push_back({k.step, k.position, k.observation});
-    }
-  }
-
- private:
-  void finish(EpisodeStatus status) { record_.status = status; }
-  void arrive(const policies::Knowledge& k, EpisodeStatus status) {
-    if (trajectory_) trajectory_->points.push_back({k.step, k.position, std::nullopt});
-    finish(status);
-  }
-
-  const Scenario& scenario_;
-  const plume::World& world_;
-  policies::Policy& policy_;
-  EpisodeRecord& record_;
-  Trajectory* trajectory_;
-};
 
 }  // namespace
 
@@ -98,22 +26,106 @@ std::uint64_t policy_seed(std::uint64_t run_seed, std::uint64_t index) {
   return plume::mix64(episode_seed(run_seed, index) ^ kPolicyStreamSalt);
 }
 
+EpisodeStepper::EpisodeStepper(const Scenario& scenario, policies::Policy& policy, std::uint64_t run_seed,
+                               std::uint64_t index, Trajectory* trajectory)
+    : scenario_(scenario), policy_(policy), trajectory_(trajectory), rng_(plume::stream_for(run_seed, index)) {
+  record_.index = index;
+  record_.seed = episode_seed(run_seed, index);
+  try {
+    scenario_.validate();
+    start(run_seed);
+  } catch (const std::exception& e) {
+    fail(e.what());
+  } catch (...) {
+    fail("an exception of unknown type");
+  }
+}
+
+void EpisodeStepper::step() {
+  if (done_) return;
+  try {
+    advance();
+  } catch (const std::exception& e) {
+    fail(e.what());
+  } catch (...) {
+    fail("an exception of unknown type");
+  }
+}
+
+void EpisodeStepper::start(std::uint64_t run_seed) {
+  const plume::World& world = *scenario_.world;
+  const plume::Start start = world.first_contact(rng_);
+  source_ = start.source;
+
+  if (policy_.needs() == policies::BeliefNeed::posterior) {
+    if (!scenario_.belief) {
+      throw std::invalid_argument("policy '" + policy_.name() + "' needs a posterior, which world '" +
+                                  world.name() + "' does not offer");
+    }
+    posterior_.emplace(scenario_.belief->prior(start));
+  }
+  policy_.reset({&world, start.searcher, start.contact, policy_seed(run_seed, record_.index)});
+
+  policies::Knowledge& k = knowledge_;
+  k.world = &world;
+  k.position = start.searcher;
+  k.observation = start.contact;
+  k.last_contact = {start.searcher, start.contact, 0};
+  k.posterior = posterior_ ? &*posterior_ : nullptr;
+  if (trajectory_) {
+    trajectory_->source = source_;
+    trajectory_->points.clear();
+    trajectory_->points.push_back({0, k.position, k.observation});
+  }
+  moves_ = world.moves();
+  if (k.position == source_) finish(EpisodeStatus::found);
+}
+
+void EpisodeStepper::advance() {
+  const plume::World& world = *scenario_.world;
+  policies::Knowledge& k = knowledge_;
+  const policies::Decision decision = policy_.act(k);
+  if (decision.give_up) return finish(EpisodeStatus::gave_up);
+  if (std::find(moves_.begin(), moves_.end(), decision.move) == moves_.end()) {
+    throw std::invalid_argument("policy '" + policy_.name() + "' chose the move " + plume::to_string(decision.move) +
+                                ", which world '" + world.name() + "' does not allow");
+  }
+  k.position = world.apply(k.position, decision.move);
+  record_.steps = ++k.step;
+  if (k.position == source_) return arrive(EpisodeStatus::found);
+  if (!world.can_reach(source_, k.position)) return arrive(EpisodeStatus::stranded);
+  if (k.step >= scenario_.max_steps) return arrive(EpisodeStatus::step_limit);
+
+  k.observation = world.observe(source_, k.position, rng_);
+  if (posterior_) posterior_->update(k.position, k.observation);
+  if (k.observation.is_hit()) {
+    ++record_.hits;
+    k.last_contact = {k.position, k.observation, k.step};
+  }
+  if (trajectory_) trajectory_->points.push_back({k.step, k.position, k.observation});
+}
+
+void EpisodeStepper::finish(EpisodeStatus status) {
+  record_.status = status;
+  done_ = true;
+}
+
+void EpisodeStepper::arrive(EpisodeStatus status) {
+  if (trajectory_) trajectory_->points.push_back({knowledge_.step, knowledge_.position, std::nullopt});
+  finish(status);
+}
+
+void EpisodeStepper::fail(std::string message) {
+  record_.status = EpisodeStatus::error;
+  record_.error = std::move(message);
+  done_ = true;
+}
+
 EpisodeRecord run_episode(const Scenario& scenario, policies::Policy& policy, std::uint64_t run_seed,
                           std::uint64_t index, Trajectory* trajectory) {
-  EpisodeRecord record;
-  record.index = index;
-  record.seed = episode_seed(run_seed, index);
-  try {
-    scenario.validate();
-    EpisodeLoop(scenario, policy, record, trajectory).run(run_seed);
-  } catch (const std::exception& e) {
-    record.status = EpisodeStatus::error;
-    record.error = e.what();
-  } catch (...) {
-    record.status = EpisodeStatus::error;
-    record.error = "an exception of unknown type";
-  }
-  return record;
+  EpisodeStepper stepper(scenario, policy, run_seed, index, trajectory);
+  while (!stepper.done()) stepper.step();
+  return stepper.record();
 }
 
 }  // namespace olfsearch::eval

@@ -23,11 +23,14 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
+#include <string>
 #include <vector>
 
 #include "eval/episode_record.hpp"
 #include "eval/scenario.hpp"
 #include "plume/observation.hpp"
+#include "plume/random.hpp"
 #include "plume/site.hpp"
 #include "policies/policy.hpp"
 
@@ -50,6 +53,52 @@ struct TrajectoryPoint {
 struct Trajectory {
   plume::Site source;
   std::vector<TrajectoryPoint> points;
+};
+
+// Episode `index` of a run seeded with `run_seed`, one decision at a time: the loop
+// above with its state kept between calls, for callers that look at the searcher between
+// moves (the Python module's notebooks and custom loops). run_episode is this stepper run
+// to the end, so a stepped episode is the very episode the evaluator runs. Construction
+// draws the start and makes the first contact; step() makes one decision, one move and
+// (unless the episode ended) one observation. Never throws for a failure inside the
+// episode: that is the record's status, and the episode is then done. It refers to the
+// scenario, the policy and the trajectory it is given, which must outlive it; it holds
+// pointers into itself, so it is neither copied nor moved.
+class EpisodeStepper {
+ public:
+  EpisodeStepper(const Scenario& scenario, policies::Policy& policy, std::uint64_t run_seed, std::uint64_t index,
+                 Trajectory* trajectory = nullptr);
+  EpisodeStepper(const EpisodeStepper&) = delete;
+  EpisodeStepper& operator=(const EpisodeStepper&) = delete;
+
+  bool done() const { return done_; }
+  // One decision; nothing once done.
+  void step();
+
+  // The record so far (steps, hits), final once done.
+  const EpisodeRecord& record() const { return record_; }
+  // What the policy knows at this step (its posterior, if it needs one, included).
+  const policies::Knowledge& knowledge() const { return knowledge_; }
+  // The hidden source (meaningful once the start is drawn, i.e. unless the start failed).
+  plume::Site source() const { return source_; }
+
+ private:
+  void start(std::uint64_t run_seed);
+  void advance();
+  void finish(EpisodeStatus status);
+  void arrive(EpisodeStatus status);
+  void fail(std::string message);
+
+  const Scenario& scenario_;
+  policies::Policy& policy_;
+  Trajectory* trajectory_;
+  EpisodeRecord record_;
+  plume::Rng rng_;
+  std::span<const plume::Move> moves_;
+  plume::Site source_;
+  std::optional<inference::Posterior> posterior_;
+  policies::Knowledge knowledge_;
+  bool done_ = false;
 };
 
 // Runs episode `index` of a run seeded with `run_seed`; records every site visited into
