@@ -13,6 +13,7 @@ endif()
 option(OLFSEARCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(OLFSEARCH_BUILD_BENCHMARKS "Build the Google Benchmark kernels" ON)
 option(OLFSEARCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(OLFSEARCH_BUILD_PYTHON "Build the Python module when pybind11 is found" ON)
 option(OLFSEARCH_NATIVE "Tune for the building machine (-march=native)" OFF)
 
 include(cmake/olfsearch_dependencies.cmake)
@@ -33,6 +34,10 @@ add_subdirectory(inference)
 add_subdirectory(policies)
 add_subdirectory(eval)
 add_subdirectory(cli)
+# Not under the sanitizers: a Python interpreter cannot load a sanitized extension unpreloaded.
+if(OLFSEARCH_BUILD_PYTHON AND NOT OLFSEARCH_SANITIZE)
+  add_subdirectory(python)
+endif()
 
 if(OLFSEARCH_BUILD_TESTS)
   enable_testing()
