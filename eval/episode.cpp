@@ -52,6 +52,17 @@ void EpisodeStepper::step() {
   }
 }
 
+void EpisodeStepper::run() {
+  // One try around the whole loop: the hot path of every evaluation.
+  try {
+    while (!done_) advance();
+  } catch (const std::exception& e) {
+    fail(e.what());
+  } catch (...) {
+    fail("an exception of unknown type");
+  }
+}
+
 void EpisodeStepper::start(std::uint64_t run_seed) {
   const plume::World& world = *scenario_.world;
   const plume::Start start = world.first_contact(rng_);
@@ -124,7 +135,7 @@ void EpisodeStepper::fail(std::string message) {
 EpisodeRecord run_episode(const Scenario& scenario, policies::Policy& policy, std::uint64_t run_seed,
                           std::uint64_t index, Trajectory* trajectory) {
   EpisodeStepper stepper(scenario, policy, run_seed, index, trajectory);
-  while (!stepper.done()) stepper.step();
+  stepper.run();
   return stepper.record();
 }
 

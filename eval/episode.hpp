@@ -74,6 +74,8 @@ class EpisodeStepper {
   bool done() const { return done_; }
   // One decision; nothing once done.
   void step();
+  // Decisions until done (what run_episode does).
+  void run();
 
   // The record so far (steps, hits), final once done.
   const EpisodeRecord& record() const { return record_; }

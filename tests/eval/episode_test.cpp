@@ -144,5 +144,45 @@ TEST(RunEpisode, KeepsAPosteriorOnlyForPoliciesThatNeedOne) {
   EXPECT_NE(run_episode(lattice({0, 6}), *ml, 1, 0).status, EpisodeStatus::error);
 }
 
+// The stepper is the loop run_episode runs: one decision per step() gives the same record
+// and trajectory, and the knowledge between steps is the searcher's.
+TEST(EpisodeStepper, StepByStepGivesRunEpisodesRecordAndTrajectory) {
+  const Scenario scenario = lattice({2, 30}, 5000);
+  for (const char* spec : {"cone", "max-likelihood"}) {
+    for (std::uint64_t i = 0; i < 5; ++i) {
+      Trajectory whole;
+      const EpisodeRecord expected = run_episode(scenario, *policies::builtin_registry().create(spec), 9, i, &whole);
+      auto policy = policies::builtin_registry().create(spec);
+      Trajectory stepped;
+      EpisodeStepper stepper(scenario, *policy, 9, i, &stepped);
+      long decisions = 0;
+      while (!stepper.done()) {
+        EXPECT_EQ(stepper.knowledge().step, decisions);
+        EXPECT_EQ(stepper.knowledge().position, stepped.points.back().position);
+        stepper.step();
+        ++decisions;
+      }
+      stepper.step();  // nothing once done
+      EXPECT_EQ(stepper.record(), expected) << spec << " episode " << i;
+      EXPECT_EQ(decisions, expected.steps) << spec;
+      ASSERT_EQ(stepped.points.size(), whole.points.size());
+      for (std::size_t k = 0; k < whole.points.size(); ++k) {
+        EXPECT_EQ(stepped.points[k].position, whole.points[k].position);
+      }
+      EXPECT_EQ(stepper.source(), whole.source);
+    }
+  }
+}
+
+TEST(EpisodeStepper, AFailureEndsTheEpisodeWithAnErrorRecord) {
+  Scripted failing(Scripted::Mode::throw_at, plume::Move::stay(), 2);
+  const Scenario scenario = lattice({0, 20});  // the stepper refers to it: it must outlive the stepper
+  EpisodeStepper stepper(scenario, failing, 1, 0);
+  while (!stepper.done()) stepper.step();
+  EXPECT_EQ(stepper.record().status, EpisodeStatus::error);
+  EXPECT_EQ(stepper.record().error, "scripted failure");
+  EXPECT_EQ(stepper.record().steps, 2);
+}
+
 }  // namespace
 }  // namespace olfsearch::eval
