@@ -18,8 +18,8 @@ for axis, start in zip(axes, [(0, 50), (10, 50)]):
         edges, density = np.array(r["pdf"]["bin_edges"]), np.array(r["pdf"]["density"])
         # t rho(t): the probability per unit ln t, so that areas on the log axis are probabilities.
         axis.stairs(density * np.diff(edges) / np.diff(np.log(edges)), edges,
-                    label=f'{r["policy"]} (median {r["search_time"]["median"]:.0f})')
-    axis.set(xscale="log", xlabel="search time t (steps)", title=f"start {start}, {episodes} episodes")
+                    label=f'{r["policy"]}: median {r["search_time"]["median"]:.0f}, miss rate {r["miss_rate"]:.3f}')
+    axis.set(xscale="log", xlim=(20, None), xlabel="search time t (steps)", title=f"start {start}, {episodes} episodes")
     axis.legend(fontsize=8)
 axes[0].set_ylabel(r"$t\,\rho(t)$")
 figure.tight_layout()
