@@ -2,11 +2,18 @@
 # interpreter the module was built for (Debian's python3) on the build tree's package.
 # Without the module python/CMakeLists.txt adds a test that fails instead: these never skip.
 if(NOT OLFSEARCH_PYTHON_BUILD_DIR)
+  if(OLFSEARCH_BUILD_PYTHON AND NOT OLFSEARCH_SANITIZE)
+    add_test(NAME python_module_is_built
+             COMMAND ${CMAKE_COMMAND} -E echo
+                     "the olfsearch Python module was not built: pybind11 or the Python headers are missing")
+    # echo succeeds, so the test fails: the module's tests cannot be skipped by its absence.
+    set_tests_properties(python_module_is_built PROPERTIES WILL_FAIL ON LABELS unit)
+  endif()
   return()
 endif()
 # identity and examples run thousands of episodes and the CLI beside them: seconds.
-set(slow_suites identity examples)
-foreach(suite worlds policies posterior episode python_policy evaluation identity errors store examples)
+set(slow_suites identity examples install)
+foreach(suite worlds policies posterior episode python_policy evaluation identity errors store examples install)
   add_test(NAME python_${suite}_test
            COMMAND ${OLFSEARCH_PYTHON_INTERPRETER} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py)
@@ -16,5 +23,5 @@ foreach(suite worlds policies posterior episode python_policy evaluation identit
   endif()
   set_tests_properties(python_${suite}_test PROPERTIES
     LABELS ${label}
-    ENVIRONMENT "PYTHONPATH=${OLFSEARCH_PYTHON_BUILD_DIR};OLFSEARCH_PYTHON_BUILD_DIR=${OLFSEARCH_PYTHON_BUILD_DIR};OLFSEARCH_BINARY=$<TARGET_FILE:olfsearch>")
+    ENVIRONMENT "PYTHONPATH=${OLFSEARCH_PYTHON_BUILD_DIR};OLFSEARCH_PYTHON_BUILD_DIR=${OLFSEARCH_PYTHON_BUILD_DIR};OLFSEARCH_BINARY=$<TARGET_FILE:olfsearch>;OLFSEARCH_CMAKE=${CMAKE_COMMAND};OLFSEARCH_BUILD_ROOT=${PROJECT_BINARY_DIR}")
 endforeach()
