@@ -195,3 +195,30 @@ def test_a_python_policy_declares_parameters_that_the_spec_and_tuner_read():
     assert p.spec == "py-casting:gain=3"
     with pytest.raises(ValueError, match="gain"):
         p.set("gain", 50.0)
+
+
+def test_a_policy_that_refuses_the_world_in_reset_stops_the_evaluation_with_its_error():
+    class LatticeOnly(olfsearch.Policy):
+        def reset(self, start):
+            if start.world.lattice_wind is None:
+                raise ValueError("policy 'lattice-only' runs on the lattice only")
+
+        def act(self, k):
+            return olfsearch.Move(0, -1)
+
+    with pytest.raises(ValueError, match="runs on the lattice only"):
+        olfsearch.evaluate(LatticeOnly(), world="isotropic", dims=1, lam=2.0, episodes=5)
+    assert olfsearch.evaluate(LatticeOnly(), start=(0, 5), episodes=5)["found"] == 5
+
+
+def test_a_keyboard_interrupt_in_act_stops_the_whole_evaluation():
+    class Interrupted(olfsearch.Policy):
+        calls = 0
+
+        def act(self, k):
+            Interrupted.calls += 1
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        olfsearch.evaluate(Interrupted(), start=(0, 10), episodes=1000)
+    assert Interrupted.calls == 1  # the episodes after it ended at once, without calling act again
