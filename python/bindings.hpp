@@ -47,7 +47,8 @@ py::dict records_to_numpy(const std::string& policy, std::span<const eval::Episo
 eval::Scenario make_scenario(const std::string& world, const py::dict& options);
 // `scenario` when it is a Scenario, else the scenario of world `world` with `options`
 // (both given is an error).
-eval::Scenario scenario_from(py::handle scenario, const std::string& world, const py::dict& options);
+eval::Scenario scenario_from(py::handle scenario, const std::string& world,
+                             const py::dict& options);
 
 // A policy from a spec string, or a Policy object (a library policy or one written in
 // Python), shared with Python.

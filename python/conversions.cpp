@@ -25,7 +25,8 @@ plume::Site to_site(py::handle value, const std::string& what) {
     const auto items = value.cast<py::sequence>();
     if (items.size() == 2 || items.size() == 3) {
       try {
-        plume::Site s{items[0].cast<int>(), items[1].cast<int>(), items.size() == 3 ? items[2].cast<int>() : 0};
+        plume::Site s{items[0].cast<int>(), items[1].cast<int>(),
+                      items.size() == 3 ? items[2].cast<int>() : 0};
         return s;
       } catch (const py::cast_error&) {
       }

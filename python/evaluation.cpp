@@ -40,15 +40,18 @@ struct Batch {
 
   eval::EvaluatorOptions evaluator(const policies::Policy& policy) const {
     if (episodes < 1) throw std::invalid_argument("episodes must be at least 1");
-    if (threads > 1024) throw std::invalid_argument("threads must lie in [0, 1024], got " + std::to_string(threads));
+    if (threads > 1024)
+      throw std::invalid_argument("threads must lie in [0, 1024], got " + std::to_string(threads));
     eval::EvaluatorOptions o;
     o.seed = seed;
     o.threads = threads;
     o.progress_label = policy.name();
     if (is_python_policy(policy)) {
       if (threads > 1) {
-        PyErr_WarnEx(PyExc_UserWarning,
-                     ("policy '" + policy.name() + "' is written in Python and runs on one thread").c_str(), 1);
+        PyErr_WarnEx(
+            PyExc_UserWarning,
+            ("policy '" + policy.name() + "' is written in Python and runs on one thread").c_str(),
+            1);
         if (PyErr_Occurred()) throw py::error_already_set();
       }
       o.threads = 1;
@@ -68,7 +71,8 @@ struct Batch {
                                   std::string(py::repr(rollouts)));
     }
     const auto n = rollouts.cast<std::uint64_t>();
-    if (n > 0 && !scenario.belief) throw std::invalid_argument("rollouts needs a world that offers a posterior");
+    if (n > 0 && !scenario.belief)
+      throw std::invalid_argument("rollouts needs a world that offers a posterior");
     return n;
   }
 };
@@ -85,16 +89,19 @@ auto run_library(const policies::Policy& policy, F&& f) {
   return f();
 }
 
-eval::Report run_report(const eval::Scenario& scenario, const policies::Policy& policy, const Batch& batch) {
+eval::Report run_report(const eval::Scenario& scenario, const policies::Policy& policy,
+                        const Batch& batch) {
   const eval::EvaluatorOptions options = batch.evaluator(policy);
   const std::uint64_t rollouts = batch.rollout_count(scenario);
   return run_library(policy, [&] {
-    eval::Report report = eval::make_report(eval::evaluate(scenario, policy, batch.episodes, options));
+    eval::Report report =
+        eval::make_report(eval::evaluate(scenario, policy, batch.episodes, options));
     if (rollouts > 0) {
       eval::RolloutOptions o;
       o.seed = options.seed;
       o.threads = options.threads;
-      report.rollouts = eval::summarise_rollouts(eval::run_rollouts(scenario, policy, rollouts, o), o.tolerance);
+      report.rollouts =
+          eval::summarise_rollouts(eval::run_rollouts(scenario, policy, rollouts, o), o.tolerance);
     }
     return report;
   });
@@ -125,13 +132,14 @@ std::string call_text(const std::string& function, const py::object& policy, con
                       const py::dict& options) {
   std::ostringstream text;
   text << "olfsearch." << function << "(" << std::string(py::repr(policy));
-  for (const auto& [key, value] : options) text << ", " << std::string(py::str(key)) << "=" << std::string(py::repr(value));
+  for (const auto& [key, value] : options)
+    text << ", " << std::string(py::str(key)) << "=" << std::string(py::repr(value));
   text << ", episodes=" << batch.episodes << ", seed=" << batch.seed << ")";
   return text.str();
 }
 
-py::dict evaluate(const py::object& policy_object, const py::object& scenario_object, const Batch& batch,
-                  const std::string& world, const py::kwargs& options) {
+py::dict evaluate(const py::object& policy_object, const py::object& scenario_object,
+                  const Batch& batch, const std::string& world, const py::kwargs& options) {
   const auto policy = policy_from(policy_object);
   const eval::Scenario scenario = scenario_from(scenario_object, world, options);
   const auto store = open_store(batch.db);
@@ -163,8 +171,9 @@ py::list compare(const py::object& list, const py::object& scenario_object, cons
   return out;
 }
 
-py::dict scaling(const py::object& policy_object, const std::vector<int>& y0, int x0, const Batch& batch,
-                 long max_steps, const std::string& likelihood, const py::object& wind) {
+py::dict scaling(const py::object& policy_object, const std::vector<int>& y0, int x0,
+                 const Batch& batch, long max_steps, const std::string& likelihood,
+                 const py::object& wind) {
   const auto policy = policy_from(policy_object);
   eval::ScalingOptions s;
   s.y0 = y0;
@@ -181,10 +190,12 @@ py::dict scaling(const py::object& policy_object, const std::vector<int>& y0, in
   s.validate();
   const eval::EvaluatorOptions evaluator = batch.evaluator(*policy);
   const auto store = open_store(batch.db);
-  const eval::ScalingResult result = run_library(*policy, [&] { return eval::scaling_study(s, *policy, evaluator); });
+  const eval::ScalingResult result =
+      run_library(*policy, [&] { return eval::scaling_study(s, *policy, evaluator); });
   std::vector<eval::Report> reports;
   for (const eval::ScalingPoint& p : result.points) reports.push_back(p.report);
-  record(store.get(), "scaling", "olfsearch.scaling(" + std::string(py::repr(policy_object)) + ")", reports);
+  record(store.get(), "scaling", "olfsearch.scaling(" + std::string(py::repr(policy_object)) + ")",
+         reports);
   py::dict out = to_python(eval::to_json(result));
   py::list runs = out["runs"];
   for (std::size_t i = 0; i < result.points.size(); ++i) {
@@ -202,20 +213,22 @@ std::vector<eval::ParameterRange> ranges_from(const py::object& params) {
     // {"p_c": (lo, hi)} or {"p_c": (lo, hi, "log")}
     for (const auto& [key, value] : params.cast<py::dict>()) {
       const auto t = value.cast<py::sequence>();
-      std::string text = std::string(py::str(key)) + "=" + std::string(py::str(py::float_(t[0]))) + ":" +
-                         std::string(py::str(py::float_(t[1])));
+      std::string text = std::string(py::str(key)) + "=" + std::string(py::str(py::float_(t[0]))) +
+                         ":" + std::string(py::str(py::float_(t[1])));
       if (t.size() == 3) text += ":" + t[2].cast<std::string>();
       ranges.push_back(eval::parse_parameter_range(text));
     }
   } else {
-    for (const py::handle p : params) ranges.push_back(eval::parse_parameter_range(p.cast<std::string>()));
+    for (const py::handle p : params)
+      ranges.push_back(eval::parse_parameter_range(p.cast<std::string>()));
   }
   return ranges;
 }
 
-py::dict tune(const py::object& policy_object, const py::object& params, const py::object& scenario_object,
-              const Batch& batch, const std::string& algorithm, int max_evals, const std::string& objective,
-              const py::object& max_miss, const std::string& cap_on, std::uint64_t fresh_episodes, bool restarts,
+py::dict tune(const py::object& policy_object, const py::object& params,
+              const py::object& scenario_object, const Batch& batch, const std::string& algorithm,
+              int max_evals, const std::string& objective, const py::object& max_miss,
+              const std::string& cap_on, std::uint64_t fresh_episodes, bool restarts,
               const std::string& world, const py::kwargs& options) {
   const auto policy = policy_from(policy_object);
   const eval::Scenario scenario = scenario_from(scenario_object, world, options);
@@ -227,7 +240,8 @@ py::dict tune(const py::object& policy_object, const py::object& params, const p
   if (!max_miss.is_none()) {
     t.max_miss = max_miss.cast<double>();
     if (!(t.max_miss >= 0.0 && t.max_miss <= 1.0)) {
-      throw std::invalid_argument("max_miss must lie in [0, 1], got " + std::string(py::repr(max_miss)));
+      throw std::invalid_argument("max_miss must lie in [0, 1], got " +
+                                  std::string(py::repr(max_miss)));
     }
   }
   t.cap_on = eval::parse_cap_on(cap_on);
@@ -238,7 +252,8 @@ py::dict tune(const py::object& policy_object, const py::object& params, const p
   t.seed = evaluator.seed;
   t.threads = evaluator.threads;
   t.validate(*policy);
-  const eval::TuneResult result = run_library(*policy, [&] { return eval::tune(scenario, *policy, t); });
+  const eval::TuneResult result =
+      run_library(*policy, [&] { return eval::tune(scenario, *policy, t); });
   if (result.failed()) throw std::runtime_error("the search stopped: " + result.error);
   return to_python(eval::to_json(result));
 }
@@ -248,55 +263,65 @@ py::dict tune(const py::object& policy_object, const py::object& params, const p
 void bind_evaluation(py::module_& m) {
   m.def(
       "evaluate",
-      [](const py::object& policy, const py::object& scenario, std::uint64_t episodes, std::uint64_t seed,
-         unsigned threads, const py::object& rollouts, const py::object& db, const std::string& world,
-         const py::kwargs& options) {
+      [](const py::object& policy, const py::object& scenario, std::uint64_t episodes,
+         std::uint64_t seed, unsigned threads, const py::object& rollouts, const py::object& db,
+         const std::string& world, const py::kwargs& options) {
         return evaluate(policy, scenario, {episodes, seed, threads, rollouts, db}, world, options);
       },
-      py::arg("policy"), py::arg("scenario") = py::none(), py::kw_only(), py::arg("episodes") = 1000,
-      py::arg("seed") = 1, py::arg("threads") = 0, py::arg("rollouts") = "auto", py::arg("db") = py::none(),
-      py::arg("world") = "lattice",
+      py::arg("policy"), py::arg("scenario") = py::none(), py::kw_only(),
+      py::arg("episodes") = 1000, py::arg("seed") = 1, py::arg("threads") = 0,
+      py::arg("rollouts") = "auto", py::arg("db") = py::none(), py::arg("world") = "lattice",
       "Evaluates one policy over episodes 0 .. episodes - 1, as `olfsearch evaluate`: "
-      "evaluate(policy='cone', start=(0, 50), episodes=2000, seed=9). Returns the CLI's JSON report as a dict, "
-      "with 'records': the per-episode columns (as the CSV) as numpy arrays. The world's options (start, wind, "
-      "likelihood, ...) are keyword arguments, or pass a Scenario. db: a results store to record the run in.");
+      "evaluate(policy='cone', start=(0, 50), episodes=2000, seed=9). Returns the CLI's JSON "
+      "report as a dict, "
+      "with 'records': the per-episode columns (as the CSV) as numpy arrays. The world's options "
+      "(start, wind, "
+      "likelihood, ...) are keyword arguments, or pass a Scenario. db: a results store to record "
+      "the run in.");
   m.def(
       "compare",
-      [](const py::object& policies, const py::object& scenario, std::uint64_t episodes, std::uint64_t seed,
-         unsigned threads, const py::object& rollouts, const py::object& db, const std::string& world,
-         const py::kwargs& options) {
+      [](const py::object& policies, const py::object& scenario, std::uint64_t episodes,
+         std::uint64_t seed, unsigned threads, const py::object& rollouts, const py::object& db,
+         const std::string& world, const py::kwargs& options) {
         return compare(policies, scenario, {episodes, seed, threads, rollouts, db}, world, options);
       },
-      py::arg("policies"), py::arg("scenario") = py::none(), py::kw_only(), py::arg("episodes") = 1000,
-      py::arg("seed") = 1, py::arg("threads") = 0, py::arg("rollouts") = "auto", py::arg("db") = py::none(),
-      py::arg("world") = "lattice",
-      "Several policies (a list, or 'a,b:k=v,c') on the same episodes, as `olfsearch compare`; a list of reports.");
+      py::arg("policies"), py::arg("scenario") = py::none(), py::kw_only(),
+      py::arg("episodes") = 1000, py::arg("seed") = 1, py::arg("threads") = 0,
+      py::arg("rollouts") = "auto", py::arg("db") = py::none(), py::arg("world") = "lattice",
+      "Several policies (a list, or 'a,b:k=v,c') on the same episodes, as `olfsearch compare`; a "
+      "list of reports.");
   m.def(
       "scaling",
-      [](const py::object& policy, const std::vector<int>& y0, int x0, std::uint64_t episodes, std::uint64_t seed,
-         unsigned threads, long max_steps, const std::string& likelihood, const py::object& wind,
-         const py::object& db) {
-        return scaling(policy, y0, x0, {episodes, seed, threads, py::str("auto"), db}, max_steps, likelihood, wind);
+      [](const py::object& policy, const std::vector<int>& y0, int x0, std::uint64_t episodes,
+         std::uint64_t seed, unsigned threads, long max_steps, const std::string& likelihood,
+         const py::object& wind, const py::object& db) {
+        return scaling(policy, y0, x0, {episodes, seed, threads, py::str("auto"), db}, max_steps,
+                       likelihood, wind);
       },
-      py::arg("policy"), py::arg("y0"), py::kw_only(), py::arg("x0") = 0, py::arg("episodes") = 1000,
-      py::arg("seed") = 1, py::arg("threads") = 0, py::arg("max_steps") = eval::kDefaultMaxSteps,
-      py::arg("likelihood") = "gauss", py::arg("wind") = py::none(), py::arg("db") = py::none(),
-      "One policy at every y0 and power-law fits of its typical search time, as `olfsearch scaling`.");
+      py::arg("policy"), py::arg("y0"), py::kw_only(), py::arg("x0") = 0,
+      py::arg("episodes") = 1000, py::arg("seed") = 1, py::arg("threads") = 0,
+      py::arg("max_steps") = eval::kDefaultMaxSteps, py::arg("likelihood") = "gauss",
+      py::arg("wind") = py::none(), py::arg("db") = py::none(),
+      "One policy at every y0 and power-law fits of its typical search time, as `olfsearch "
+      "scaling`.");
   m.def(
       "tune",
-      [](const py::object& policy, const py::object& params, const py::object& scenario, std::uint64_t episodes,
-         std::uint64_t seed, unsigned threads, const std::string& algorithm, int max_evals,
-         const std::string& objective, const py::object& max_miss, const std::string& cap_on,
-         std::uint64_t fresh_episodes, bool restarts, const std::string& world, const py::kwargs& options) {
-        return tune(policy, params, scenario, {episodes, seed, threads, py::str("auto"), py::none()}, algorithm,
-                    max_evals, objective, max_miss, cap_on, fresh_episodes, restarts, world, options);
+      [](const py::object& policy, const py::object& params, const py::object& scenario,
+         std::uint64_t episodes, std::uint64_t seed, unsigned threads, const std::string& algorithm,
+         int max_evals, const std::string& objective, const py::object& max_miss,
+         const std::string& cap_on, std::uint64_t fresh_episodes, bool restarts,
+         const std::string& world, const py::kwargs& options) {
+        return tune(policy, params, scenario,
+                    {episodes, seed, threads, py::str("auto"), py::none()}, algorithm, max_evals,
+                    objective, max_miss, cap_on, fresh_episodes, restarts, world, options);
       },
       py::arg("policy"), py::arg("params"), py::arg("scenario") = py::none(), py::kw_only(),
-      py::arg("episodes") = 1000, py::arg("seed") = 1, py::arg("threads") = 0, py::arg("algorithm") = "sbplx",
-      py::arg("max_evals") = 50, py::arg("objective") = "mean", py::arg("max_miss") = py::none(),
-      py::arg("cap_on") = "estimate", py::arg("fresh_episodes") = 0, py::arg("restarts") = true,
-      py::arg("world") = "lattice",
-      "Tunes declared parameters with NLopt, as `olfsearch tune`: params {'p_c': (0.001, 0.1, 'log')} or "
+      py::arg("episodes") = 1000, py::arg("seed") = 1, py::arg("threads") = 0,
+      py::arg("algorithm") = "sbplx", py::arg("max_evals") = 50, py::arg("objective") = "mean",
+      py::arg("max_miss") = py::none(), py::arg("cap_on") = "estimate",
+      py::arg("fresh_episodes") = 0, py::arg("restarts") = true, py::arg("world") = "lattice",
+      "Tunes declared parameters with NLopt, as `olfsearch tune`: params {'p_c': (0.001, 0.1, "
+      "'log')} or "
       "['p_c=0.001:0.1:log']. Returns the CLI's tuning report.");
 }
 

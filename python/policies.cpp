@@ -32,7 +32,8 @@ policies::BeliefNeed parse_need(const std::string& text, const std::string& poli
 
 // What act may return: a Move, a tuple (dx, dy[, dz]), or a Decision (give_up()).
 policies::Decision to_decision(py::handle result, const std::string& policy) {
-  if (py::isinstance<plume::Move>(result)) return policies::Decision::go(result.cast<plume::Move>());
+  if (py::isinstance<plume::Move>(result))
+    return policies::Decision::go(result.cast<plume::Move>());
   if (py::isinstance<policies::Decision>(result)) return result.cast<policies::Decision>();
   if (py::isinstance<py::tuple>(result)) {
     const auto t = result.cast<py::tuple>();
@@ -41,8 +42,9 @@ policies::Decision to_decision(py::handle result, const std::string& policy) {
           plume::Move(t[0].cast<int>(), t[1].cast<int>(), t.size() == 3 ? t[2].cast<int>() : 0));
     }
   }
-  throw std::invalid_argument("policy '" + policy + "': act returned " + std::string(py::repr(result)) +
-                              "; it must return an olfsearch.Move, a tuple (dx, dy) or olfsearch.give_up()");
+  throw std::invalid_argument(
+      "policy '" + policy + "': act returned " + std::string(py::repr(result)) +
+      "; it must return an olfsearch.Move, a tuple (dx, dy) or olfsearch.give_up()");
 }
 
 class PythonPolicy final : public policies::Policy {
@@ -50,7 +52,8 @@ class PythonPolicy final : public policies::Policy {
   std::string name() const override {
     py::gil_scoped_acquire gil;
     const py::object value = subclass_attribute("name");
-    return value.is_none() ? std::string(py::str(self().get_type().attr("__name__"))) : py::str(value).cast<std::string>();
+    return value.is_none() ? std::string(py::str(self().get_type().attr("__name__")))
+                           : py::str(value).cast<std::string>();
   }
 
   policies::BeliefNeed needs() const override {
@@ -61,8 +64,10 @@ class PythonPolicy final : public policies::Policy {
 
   void reset(const policies::EpisodeStart& start) override {
     py::gil_scoped_acquire gil;
-    if (interrupt_) throw *interrupt_;  // the evaluation is being stopped: end every episode at once
-    const py::function method = py::get_override(static_cast<const policies::Policy*>(this), "reset");
+    if (interrupt_)
+      throw *interrupt_;  // the evaluation is being stopped: end every episode at once
+    const py::function method =
+        py::get_override(static_cast<const policies::Policy*>(this), "reset");
     if (!method) return;
     call([&] { method(py::cast(&start, py::return_value_policy::reference)); });
   }
@@ -71,7 +76,8 @@ class PythonPolicy final : public policies::Policy {
     py::gil_scoped_acquire gil;
     if (interrupt_) throw *interrupt_;
     const py::function method = py::get_override(static_cast<const policies::Policy*>(this), "act");
-    if (!method) throw std::logic_error("policy '" + name() + "' does not implement act(knowledge)");
+    if (!method)
+      throw std::logic_error("policy '" + name() + "' does not implement act(knowledge)");
     py::object result;
     call([&] { result = method(py::cast(&k, py::return_value_policy::reference)); });
     return to_decision(result, name());
@@ -83,7 +89,9 @@ class PythonPolicy final : public policies::Policy {
 
   // The KeyboardInterrupt (or SystemExit, ...) a call raised, once: the episode loop turns
   // every exception into a status, but these must stop the whole evaluation.
-  std::optional<py::error_already_set> take_interrupt() const { return std::exchange(interrupt_, std::nullopt); }
+  std::optional<py::error_already_set> take_interrupt() const {
+    return std::exchange(interrupt_, std::nullopt);
+  }
 
  private:
   py::handle self() const {
@@ -190,9 +198,11 @@ std::shared_ptr<policies::Policy> create(const std::string& spec, const py::kwar
 
 std::shared_ptr<policies::Policy> policy_from(py::handle policy) {
   if (py::isinstance<py::str>(policy)) return create(policy.cast<std::string>(), py::kwargs());
-  if (py::isinstance<policies::Policy>(policy)) return policy.cast<std::shared_ptr<policies::Policy>>();
-  throw std::invalid_argument("policy expects a spec such as 'pruned:p_c=0.02' or an olfsearch.Policy, got " +
-                              std::string(py::repr(policy)));
+  if (py::isinstance<policies::Policy>(policy))
+    return policy.cast<std::shared_ptr<policies::Policy>>();
+  throw std::invalid_argument(
+      "policy expects a spec such as 'pruned:p_c=0.02' or an olfsearch.Policy, got " +
+      std::string(py::repr(policy)));
 }
 
 bool is_python_policy(const policies::Policy& policy) { return python_target(policy) != nullptr; }
@@ -204,26 +214,33 @@ void rethrow_python_interrupt(const policies::Policy& policy) {
 }
 
 void bind_policies(py::module_& m) {
-  py::class_<policies::Contact>(m, "Contact", "The searcher's latest contact: where, what, at which step.")
+  py::class_<policies::Contact>(m, "Contact",
+                                "The searcher's latest contact: where, what, at which step.")
       .def_readonly("site", &policies::Contact::site)
       .def_readonly("observation", &policies::Contact::observation)
       .def_readonly("step", &policies::Contact::step);
 
-  py::class_<policies::Knowledge>(m, "Knowledge",
-                                  "What the searcher knows when it decides; valid during the call to act only.")
-      .def_property_readonly("world", [](const policies::Knowledge& k) { return k.world; },
-                             py::return_value_policy::reference)
+  py::class_<policies::Knowledge>(
+      m, "Knowledge", "What the searcher knows when it decides; valid during the call to act only.")
+      .def_property_readonly(
+          "world", [](const policies::Knowledge& k) { return k.world; },
+          py::return_value_policy::reference)
       // Copies, so that a value kept beyond the call stays valid.
       .def_property_readonly("position", [](const policies::Knowledge& k) { return k.position; })
       .def_readonly("step", &policies::Knowledge::step)
-      .def_property_readonly("observation", [](const policies::Knowledge& k) { return k.observation; })
-      .def_property_readonly("last_contact", [](const policies::Knowledge& k) { return k.last_contact; })
-      .def_property_readonly("posterior", [](const policies::Knowledge& k) { return k.posterior; },
-                             py::return_value_policy::reference);
+      .def_property_readonly("observation",
+                             [](const policies::Knowledge& k) { return k.observation; })
+      .def_property_readonly("last_contact",
+                             [](const policies::Knowledge& k) { return k.last_contact; })
+      .def_property_readonly(
+          "posterior", [](const policies::Knowledge& k) { return k.posterior; },
+          py::return_value_policy::reference);
 
-  py::class_<policies::EpisodeStart>(m, "EpisodeStart", "What a policy may know at reset; valid during reset only.")
-      .def_property_readonly("world", [](const policies::EpisodeStart& s) { return s.world; },
-                             py::return_value_policy::reference)
+  py::class_<policies::EpisodeStart>(m, "EpisodeStart",
+                                     "What a policy may know at reset; valid during reset only.")
+      .def_property_readonly(
+          "world", [](const policies::EpisodeStart& s) { return s.world; },
+          py::return_value_policy::reference)
       .def_property_readonly("position", [](const policies::EpisodeStart& s) { return s.position; })
       .def_property_readonly("contact", [](const policies::EpisodeStart& s) { return s.contact; })
       .def_readonly("seed", &policies::EpisodeStart::seed);
@@ -232,42 +249,57 @@ void bind_policies(py::module_& m) {
       .def_readonly("move", &policies::Decision::move)
       .def_readonly("give_up", &policies::Decision::give_up)
       .def_static("go", &policies::Decision::go, py::arg("move"));
-  m.def("give_up", &policies::Decision::surrender, "What act returns to give up (the episode is a miss).");
+  m.def("give_up", &policies::Decision::surrender,
+        "What act returns to give up (the episode is a miss).");
 
   py::class_<policies::Policy, PythonPolicy, std::shared_ptr<policies::Policy>>(
       m, "Policy",
-      "A search policy. The library's come from olfsearch.policy(spec). To write one in Python, subclass it and "
-      "implement act(knowledge) -> Move | (dx, dy) | give_up(), and optionally reset(start); set the class "
-      "attributes `name` and `needs` ('contact', the default, or 'posterior'), and declare parameters in "
-      "__init__ with self.declare(...) after super().__init__(). A Python policy runs on one thread.")
+      "A search policy. The library's come from olfsearch.policy(spec). To write one in Python, "
+      "subclass it and "
+      "implement act(knowledge) -> Move | (dx, dy) | give_up(), and optionally reset(start); set "
+      "the class "
+      "attributes `name` and `needs` ('contact', the default, or 'posterior'), and declare "
+      "parameters in "
+      "__init__ with self.declare(...) after super().__init__(). A Python policy runs on one "
+      "thread.")
       .def(py::init<>())
       .def_property_readonly("name", &policies::Policy::name)
-      .def_property_readonly("needs", [](const policies::Policy& p) { return to_string(p.needs()); })
-      .def_property_readonly("spec", &policies::to_spec, "The spec that recreates it, e.g. 'pruned:p_c=0.01'.")
+      .def_property_readonly("needs",
+                             [](const policies::Policy& p) { return to_string(p.needs()); })
+      .def_property_readonly("spec", &policies::to_spec,
+                             "The spec that recreates it, e.g. 'pruned:p_c=0.01'.")
       .def_property_readonly("parameters", &values_to_python, "Current parameter values by name.")
       .def_property_readonly("parameter_specs",
                              [](const policies::Policy& p) {
                                py::list out;
-                               for (const auto& s : p.parameters().specs()) out.append(spec_to_python(s));
+                               for (const auto& s : p.parameters().specs())
+                                 out.append(spec_to_python(s));
                                return out;
                              })
       .def("set", &policies::Policy::set, py::arg("name"), py::arg("value"))
       .def("get", &policies::Policy::get, py::arg("name"))
-      .def("declare",
-           [](policies::Policy& p, const std::string& name, double default_value, double lower, double upper,
-              const std::string& meaning, bool integer) {
-             auto* python = dynamic_cast<PythonPolicy*>(&p);
-             if (!python) throw std::invalid_argument("only a policy written in Python declares parameters here");
-             python->declare({name, default_value, lower, upper, meaning, integer});
-           },
-           py::arg("name"), py::arg("default"), py::arg("lower"), py::arg("upper"), py::arg("meaning") = "",
-           py::arg("integer") = false)
+      .def(
+          "declare",
+          [](policies::Policy& p, const std::string& name, double default_value, double lower,
+             double upper, const std::string& meaning, bool integer) {
+            auto* python = dynamic_cast<PythonPolicy*>(&p);
+            if (!python)
+              throw std::invalid_argument(
+                  "only a policy written in Python declares parameters here");
+            python->declare({name, default_value, lower, upper, meaning, integer});
+          },
+          py::arg("name"), py::arg("default"), py::arg("lower"), py::arg("upper"),
+          py::arg("meaning") = "", py::arg("integer") = false)
       .def("reset", &policies::Policy::reset, py::arg("start"))
       .def("act", &policies::Policy::act, py::arg("knowledge"))
-      .def("clone", [](const policies::Policy& p) { return std::shared_ptr<policies::Policy>(p.clone()); })
-      .def_property_readonly("is_python", [](const policies::Policy& p) { return is_python_policy(p); },
-                             "Whether it is written in Python (then it runs on one thread).")
-      .def("__repr__", [](const policies::Policy& p) { return "<olfsearch.Policy " + policies::to_spec(p) + ">"; });
+      .def("clone",
+           [](const policies::Policy& p) { return std::shared_ptr<policies::Policy>(p.clone()); })
+      .def_property_readonly(
+          "is_python", [](const policies::Policy& p) { return is_python_policy(p); },
+          "Whether it is written in Python (then it runs on one thread).")
+      .def("__repr__", [](const policies::Policy& p) {
+        return "<olfsearch.Policy " + policies::to_spec(p) + ">";
+      });
 
   m.def(
       "policies",
@@ -287,9 +319,11 @@ void bind_policies(py::module_& m) {
         }
         return out;
       },
-      "Every policy of the library with its summary, belief and declared parameters (as `olfsearch policies`).");
+      "Every policy of the library with its summary, belief and declared parameters (as `olfsearch "
+      "policies`).");
   m.def("policy", &create, py::arg("spec"),
-        "A library policy from a spec 'name' or 'name:k=v,...'; keyword arguments set more parameters.");
+        "A library policy from a spec 'name' or 'name:k=v,...'; keyword arguments set more "
+        "parameters.");
 }
 
 }  // namespace olfsearch::python

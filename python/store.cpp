@@ -64,40 +64,51 @@ py::dict concatenate(const std::vector<eval::Evaluation>& runs) {
 
 void bind_store(py::module_& m) {
   py::register_exception<eval::ResultsStoreError>(m, "ResultsStoreError", PyExc_OSError);
-  py::class_<eval::ResultsStore>(m, "ResultsStore",
-                                 "A results store (SQLite) as the CLI's --db writes it: ResultsStore(path) reads, "
-                                 "ResultsStore(path, write=True) creates it when missing.")
+  py::class_<eval::ResultsStore>(
+      m, "ResultsStore",
+      "A results store (SQLite) as the CLI's --db writes it: ResultsStore(path) reads, "
+      "ResultsStore(path, write=True) creates it when missing.")
       .def(py::init([](const std::string& path, bool write) {
              return std::make_unique<eval::ResultsStore>(
-                 path, write ? eval::ResultsStore::Access::read_write : eval::ResultsStore::Access::read_only);
+                 path, write ? eval::ResultsStore::Access::read_write
+                             : eval::ResultsStore::Access::read_only);
            }),
            py::arg("path"), py::arg("write") = false)
       .def_property_readonly("path", [](const eval::ResultsStore& s) { return s.path().string(); })
-      .def("experiments",
-           [](const eval::ResultsStore& s) {
-             py::list out;
-             for (const eval::ExperimentSummary& e : s.experiments()) out.append(experiment_to_python(e));
-             return out;
-           },
-           "Every experiment, oldest first: {id, command, command_line, version, host, date, policies, ...}.")
-      .def("runs",
-           [](const eval::ResultsStore& s, std::int64_t id) {
-             py::list out;
-             for (const eval::Evaluation& e : s.load(id)) out.append(run_to_python(e));
-             return out;
-           },
-           py::arg("id"), "The runs of experiment `id`, each with its records as numpy columns.")
-      .def("records", [](const eval::ResultsStore& s, std::int64_t id) { return concatenate(s.load(id)); },
-           py::arg("id"),
-           "Every record of experiment `id` as numpy columns (policy, index, seed, steps, status, hits, error): "
-           "pandas.DataFrame(store.records(id)).")
-      .def("reports",
-           [](const eval::ResultsStore& s, std::int64_t id) {
-             py::list out;
-             for (eval::Evaluation& e : s.load(id)) out.append(to_python(eval::to_json(eval::make_report(std::move(e)))));
-             return out;
-           },
-           py::arg("id"), "The report of each run of experiment `id`, recomputed from its records.");
+      .def(
+          "experiments",
+          [](const eval::ResultsStore& s) {
+            py::list out;
+            for (const eval::ExperimentSummary& e : s.experiments())
+              out.append(experiment_to_python(e));
+            return out;
+          },
+          "Every experiment, oldest first: {id, command, command_line, version, host, date, "
+          "policies, ...}.")
+      .def(
+          "runs",
+          [](const eval::ResultsStore& s, std::int64_t id) {
+            py::list out;
+            for (const eval::Evaluation& e : s.load(id)) out.append(run_to_python(e));
+            return out;
+          },
+          py::arg("id"), "The runs of experiment `id`, each with its records as numpy columns.")
+      .def(
+          "records",
+          [](const eval::ResultsStore& s, std::int64_t id) { return concatenate(s.load(id)); },
+          py::arg("id"),
+          "Every record of experiment `id` as numpy columns (policy, index, seed, steps, status, "
+          "hits, error): "
+          "pandas.DataFrame(store.records(id)).")
+      .def(
+          "reports",
+          [](const eval::ResultsStore& s, std::int64_t id) {
+            py::list out;
+            for (eval::Evaluation& e : s.load(id))
+              out.append(to_python(eval::to_json(eval::make_report(std::move(e)))));
+            return out;
+          },
+          py::arg("id"), "The report of each run of experiment `id`, recomputed from its records.");
 }
 
 }  // namespace olfsearch::python

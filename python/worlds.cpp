@@ -28,7 +28,8 @@ namespace {
 // A world's keyword options, read one by one; what is left unread is an unknown option.
 class WorldOptions {
  public:
-  WorldOptions(std::string world, const py::dict& options) : world_(std::move(world)), options_(options) {}
+  WorldOptions(std::string world, const py::dict& options)
+      : world_(std::move(world)), options_(options) {}
 
   bool has(const char* key) const { return options_.contains(key) && !options_[key].is_none(); }
   py::object take(const char* key) {
@@ -39,7 +40,8 @@ class WorldOptions {
     const py::object v = take(key);
     if (v.is_none()) return fallback;
     if (!py::isinstance<py::int_>(v) || py::isinstance<py::bool_>(v)) {
-      throw std::invalid_argument(option(key) + " expects a whole number, got " + std::string(py::repr(v)));
+      throw std::invalid_argument(option(key) + " expects a whole number, got " +
+                                  std::string(py::repr(v)));
     }
     const auto value = v.cast<long long>();
     if (value < lowest || value > highest) {
@@ -51,8 +53,10 @@ class WorldOptions {
   double real(const char* key, double fallback) {
     const py::object v = take(key);
     if (v.is_none()) return fallback;
-    if (!(py::isinstance<py::float_>(v) || py::isinstance<py::int_>(v)) || py::isinstance<py::bool_>(v)) {
-      throw std::invalid_argument(option(key) + " expects a number, got " + std::string(py::repr(v)));
+    if (!(py::isinstance<py::float_>(v) || py::isinstance<py::int_>(v)) ||
+        py::isinstance<py::bool_>(v)) {
+      throw std::invalid_argument(option(key) + " expects a number, got " +
+                                  std::string(py::repr(v)));
     }
     return v.cast<double>();
   }
@@ -69,11 +73,14 @@ class WorldOptions {
       if (known_.count(name) == 0) {
         std::string list;
         for (const std::string& k : known_) list += (list.empty() ? "" : ", ") + k;
-        throw std::invalid_argument("world '" + world_ + "' has no option '" + name + "'; its options: " + list);
+        throw std::invalid_argument("world '" + world_ + "' has no option '" + name +
+                                    "'; its options: " + list);
       }
     }
   }
-  std::string option(const char* key) const { return "option '" + std::string(key) + "' of world '" + world_ + "'"; }
+  std::string option(const char* key) const {
+    return "option '" + std::string(key) + "' of world '" + world_ + "'";
+  }
 
  private:
   std::string world_;
@@ -98,7 +105,8 @@ plume::PlumeParams read_wind(WorldOptions& o) {
     }
   } catch (const py::cast_error&) {
   }
-  throw std::invalid_argument(o.option("wind") + " expects (pL, p0, pR) or 'pL,p0,pR', got " + std::string(py::repr(v)));
+  throw std::invalid_argument(o.option("wind") + " expects (pL, p0, pR) or 'pL,p0,pR', got " +
+                              std::string(py::repr(v)));
 }
 
 constexpr long long kMostSteps = std::numeric_limits<long>::max();
@@ -106,7 +114,9 @@ constexpr long long kMostSteps = std::numeric_limits<long>::max();
 eval::Scenario build_lattice(WorldOptions& o) {
   eval::LatticeScenarioConfig c;
   const py::object start = o.take("start");
-  if (start.is_none()) throw std::invalid_argument("world 'lattice' needs a start (x, y) downwind of the source, y >= 1");
+  if (start.is_none())
+    throw std::invalid_argument(
+        "world 'lattice' needs a start (x, y) downwind of the source, y >= 1");
   c.start = to_site(start, o.option("start"));
   c.wind = read_wind(o);
   c.likelihood = o.text("likelihood", c.likelihood);
@@ -120,7 +130,8 @@ eval::Scenario build_isotropic(WorldOptions& o) {
   eval::IsotropicScenarioConfig c;
   c.model.dims = static_cast<int>(o.whole("dims", c.model.dims, 1, 3));
   // `lambda` is a Python keyword: lam=..., or **{"lambda": ...}.
-  if (o.has("lambda") && o.has("lam")) throw std::invalid_argument("world 'isotropic': give lam or lambda, not both");
+  if (o.has("lambda") && o.has("lam"))
+    throw std::invalid_argument("world 'isotropic': give lam or lambda, not both");
   c.model.lambda = o.real(o.has("lambda") ? "lambda" : "lam", c.model.lambda);
   o.take(o.has("lambda") ? "lam" : "lambda");
   c.model.intensity = o.real("intensity", c.model.intensity);
@@ -139,10 +150,12 @@ struct WorldEntry {
 
 const WorldEntry kWorlds[] = {
     {"lattice",
-     "the paper's lattice plume; options: start (x, y), wind (pL, p0, pR), likelihood, prior_depth, max_steps",
+     "the paper's lattice plume; options: start (x, y), wind (pL, p0, pR), likelihood, "
+     "prior_depth, max_steps",
      build_lattice},
     {"isotropic",
-     "the isotropic Poisson-hit benchmark (Loisy & Eloy 2022); options: dims, lam, intensity, grid_size, "
+     "the isotropic Poisson-hit benchmark (Loisy & Eloy 2022); options: dims, lam, intensity, "
+     "grid_size, "
      "hit_levels, max_steps",
      build_isotropic},
 };
@@ -161,10 +174,12 @@ eval::Scenario make_scenario(const std::string& world, const py::dict& options) 
   throw std::invalid_argument("unknown world '" + world + "'; known worlds: " + names);
 }
 
-eval::Scenario scenario_from(py::handle scenario, const std::string& world, const py::dict& options) {
+eval::Scenario scenario_from(py::handle scenario, const std::string& world,
+                             const py::dict& options) {
   if (scenario.is_none()) return make_scenario(world, options);
   if (!py::isinstance<eval::Scenario>(scenario)) {
-    throw std::invalid_argument("scenario expects an olfsearch.Scenario, got " + std::string(py::repr(scenario)));
+    throw std::invalid_argument("scenario expects an olfsearch.Scenario, got " +
+                                std::string(py::repr(scenario)));
   }
   if (!options.empty()) {
     throw std::invalid_argument("give either a scenario or the world's options (" +
@@ -174,7 +189,8 @@ eval::Scenario scenario_from(py::handle scenario, const std::string& world, cons
 }
 
 void bind_worlds(py::module_& m) {
-  py::class_<plume::Site>(m, "Site", "A lattice site (x, y, z); y grows downwind. Tuples convert to it.")
+  py::class_<plume::Site>(m, "Site",
+                          "A lattice site (x, y, z); y grows downwind. Tuples convert to it.")
       .def(py::init<int, int, int>(), py::arg("x"), py::arg("y"), py::arg("z") = 0)
       .def(py::init([](const py::tuple& t) { return to_site(t, "Site"); }))
       .def_readonly("x", &plume::Site::x)
@@ -196,12 +212,15 @@ void bind_worlds(py::module_& m) {
       .def_property_readonly("dz", &plume::Move::dz)
       .def_property_readonly("is_stay", &plume::Move::is_stay)
       .def(py::self == py::self)
-      .def("__hash__", [](const plume::Move& mv) { return py::hash(py::make_tuple(mv.dx(), mv.dy(), mv.dz())); })
+      .def(
+          "__hash__",
+          [](const plume::Move& mv) { return py::hash(py::make_tuple(mv.dx(), mv.dy(), mv.dz())); })
       .def("__repr__", [](const plume::Move& mv) { return "Move" + plume::to_string(mv); });
 
-  py::class_<plume::Observation>(m, "Observation",
-                                 "What the searcher senses in a step: hits (0 or 1 on the lattice, a count in "
-                                 "the isotropic world) and, for a lattice hit, the patch's last x increment dx.")
+  py::class_<plume::Observation>(
+      m, "Observation",
+      "What the searcher senses in a step: hits (0 or 1 on the lattice, a count in "
+      "the isotropic world) and, for a lattice hit, the patch's last x increment dx.")
       .def(py::init<>())
       .def_static("nothing", &plume::Observation::nothing)
       .def_static("lattice_hit", &plume::Observation::lattice_hit, py::arg("dx"))
@@ -210,16 +229,19 @@ void bind_worlds(py::module_& m) {
       .def_readonly("dx", &plume::Observation::dx)
       .def_property_readonly("is_hit", &plume::Observation::is_hit)
       .def(py::self == py::self)
-      .def("__repr__", [](const plume::Observation& o) { return "Observation(" + plume::to_string(o) + ")"; });
+      .def("__repr__",
+           [](const plume::Observation& o) { return "Observation(" + plume::to_string(o) + ")"; });
   m.def("patch_origin", &plume::patch_origin, py::arg("searcher"), py::arg("hit"),
         "Lattice: the site the detected patch came from, P = r - (dx, 1).");
 
-  py::class_<plume::Start>(m, "Start", "The state at t = 0: the hidden source, the searcher, its first contact.")
+  py::class_<plume::Start>(
+      m, "Start", "The state at t = 0: the hidden source, the searcher, its first contact.")
       .def_readonly("source", &plume::Start::source)
       .def_readonly("searcher", &plume::Start::searcher)
       .def_readonly("contact", &plume::Start::contact);
 
-  py::class_<plume::World, std::shared_ptr<plume::World>>(m, "World", "A world as the episode loop sees it.")
+  py::class_<plume::World, std::shared_ptr<plume::World>>(m, "World",
+                                                          "A world as the episode loop sees it.")
       .def_property_readonly("name", &plume::World::name)
       .def_property_readonly("dimensions", &plume::World::dimensions)
       .def_property_readonly("wind",
@@ -233,43 +255,53 @@ void bind_worlds(py::module_& m) {
                                const auto moves = w.moves();
                                return std::vector<plume::Move>(moves.begin(), moves.end());
                              })
-      .def_property_readonly("lattice_wind",
-                             [](const plume::World& w) -> py::object {
-                               const auto* lattice = dynamic_cast<const plume::LatticeWorld*>(&w);
-                               if (!lattice) return py::none();
-                               const plume::PlumeParams& p = lattice->params();
-                               py::dict d;
-                               d["p_left"] = p.p_left;
-                               d["p_stay"] = p.p_stay;
-                               d["p_right"] = p.p_right;
-                               d["diffusivity"] = p.diffusivity();
-                               return d;
-                             },
-                             "The lattice's patch increments and eddy diffusivity D; None in another world.")
+      .def_property_readonly(
+          "lattice_wind",
+          [](const plume::World& w) -> py::object {
+            const auto* lattice = dynamic_cast<const plume::LatticeWorld*>(&w);
+            if (!lattice) return py::none();
+            const plume::PlumeParams& p = lattice->params();
+            py::dict d;
+            d["p_left"] = p.p_left;
+            d["p_stay"] = p.p_stay;
+            d["p_right"] = p.p_right;
+            d["diffusivity"] = p.diffusivity();
+            return d;
+          },
+          "The lattice's patch increments and eddy diffusivity D; None in another world.")
       .def("apply", &plume::World::apply, py::arg("site"), py::arg("move"))
       .def("can_reach", &plume::World::can_reach, py::arg("source"), py::arg("site"))
       .def("min_steps", &plume::World::min_steps, py::arg("site"), py::arg("to"))
-      .def("first_contact",
-           [](const plume::World& w, std::uint64_t seed, std::uint64_t index) {
-             plume::Rng rng = plume::stream_for(seed, index);
-             return w.first_contact(rng);
-           },
-           py::arg("seed"), py::arg("index") = 0, "The start of episode `index` of a run seeded `seed`.");
+      .def(
+          "first_contact",
+          [](const plume::World& w, std::uint64_t seed, std::uint64_t index) {
+            plume::Rng rng = plume::stream_for(seed, index);
+            return w.first_contact(rng);
+          },
+          py::arg("seed"), py::arg("index") = 0,
+          "The start of episode `index` of a run seeded `seed`.");
 
-  py::class_<eval::Scenario>(m, "Scenario", "What an evaluation runs on: a world, its belief, the step limit.")
-      .def_property_readonly("world",
-                             [](const eval::Scenario& s) { return std::const_pointer_cast<plume::World>(s.world); })
+  py::class_<eval::Scenario>(m, "Scenario",
+                             "What an evaluation runs on: a world, its belief, the step limit.")
+      .def_property_readonly(
+          "world",
+          [](const eval::Scenario& s) { return std::const_pointer_cast<plume::World>(s.world); })
       .def_readonly("max_steps", &eval::Scenario::max_steps)
-      .def_property_readonly("has_posterior", [](const eval::Scenario& s) { return s.belief != nullptr; })
-      .def_property_readonly("config", [](const eval::Scenario& s) { return to_python(s.to_json()); })
+      .def_property_readonly("has_posterior",
+                             [](const eval::Scenario& s) { return s.belief != nullptr; })
+      .def_property_readonly("config",
+                             [](const eval::Scenario& s) { return to_python(s.to_json()); })
       .def("describe", &eval::Scenario::describe)
-      .def("prior",
-           [](const eval::Scenario& s, const plume::Start& start) {
-             if (!s.belief) throw std::invalid_argument("world '" + s.world->name() + "' offers no posterior");
-             return s.belief->prior(start);
-           },
-           py::arg("start"), "The posterior a policy starts from after `start`'s first contact.")
-      .def("__repr__", [](const eval::Scenario& s) { return "<olfsearch.Scenario " + s.describe() + ">"; });
+      .def(
+          "prior",
+          [](const eval::Scenario& s, const plume::Start& start) {
+            if (!s.belief)
+              throw std::invalid_argument("world '" + s.world->name() + "' offers no posterior");
+            return s.belief->prior(start);
+          },
+          py::arg("start"), "The posterior a policy starts from after `start`'s first contact.")
+      .def("__repr__",
+           [](const eval::Scenario& s) { return "<olfsearch.Scenario " + s.describe() + ">"; });
 
   m.def(
       "worlds",
@@ -280,7 +312,10 @@ void bind_worlds(py::module_& m) {
       },
       "The worlds a scenario is built from, with their options.");
   m.def(
-      "scenario", [](const std::string& world, const py::kwargs& options) { return make_scenario(world, options); },
+      "scenario",
+      [](const std::string& world, const py::kwargs& options) {
+        return make_scenario(world, options);
+      },
       py::arg("world") = "lattice",
       "The scenario of `world` with its options, e.g. scenario('lattice', start=(0, 50)) or "
       "scenario('isotropic', dims=2, lam=1.0).");
