@@ -1,6 +1,11 @@
 add_executable(olfsearch
   main.cpp
   options.cpp
+  validators.cpp
+  threads.cpp
+  suggestions.cpp
+  provenance.cpp
+  plugins.cpp
   policies_command.cpp
   evaluate_command.cpp
   compare_command.cpp
@@ -11,6 +16,22 @@ add_executable(olfsearch
   report_command.cpp
   scaling_command.cpp
   reproduce_command.cpp)
-target_link_libraries(olfsearch PRIVATE olfsearch::eval CLI11::CLI11)
+target_link_libraries(olfsearch PRIVATE olfsearch::eval CLI11::CLI11 ${CMAKE_DL_LIBS})
 # reproduce finds the plotting script in this source tree when it is not installed beside it.
 target_compile_definitions(olfsearch PRIVATE OLFSEARCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The git commit of this build, for --version and the JSON outputs' provenance: read when
+# CMake configures (rerun cmake after a commit to refresh it), "unknown" outside a git
+# checkout. Only provenance.cpp sees it, so a new commit recompiles one file.
+set(OLFSEARCH_COMMIT "unknown")
+find_package(Git QUIET)
+if(Git_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE olfsearch_git_commit RESULT_VARIABLE olfsearch_git_status
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(olfsearch_git_status EQUAL 0 AND olfsearch_git_commit)
+    set(OLFSEARCH_COMMIT ${olfsearch_git_commit})
+  endif()
+endif()
+set_source_files_properties(provenance.cpp PROPERTIES COMPILE_DEFINITIONS "OLFSEARCH_COMMIT=\"${OLFSEARCH_COMMIT}\"")

@@ -8,6 +8,7 @@
 #include "cli/batch_recorder.hpp"
 #include "cli/command.hpp"
 #include "cli/options.hpp"
+#include "cli/provenance.hpp"
 #include "eval/records_csv.hpp"
 #include "eval/report.hpp"
 #include "policies/registry.hpp"
@@ -17,19 +18,22 @@ namespace olfsearch::cli {
 namespace {
 
 struct CompareOptions {
-  std::string policies;
+  std::vector<std::string> policies;  // each a list (policies::split_policy_list)
   ScenarioOptions scenario;
   BatchOptions batch;
 };
 
-void run_compare(const CompareOptions& o) {
-  const policies::Registry registry = policies::builtin_registry();
+void run_compare(const CompareOptions& o, const CommandContext& context) {
   // Every spec is checked before the first episode runs.
   std::vector<std::unique_ptr<policies::Policy>> contenders;
-  for (const std::string& spec : policies::split_policy_list(o.policies)) contenders.push_back(registry.create(spec));
+  for (const std::string& list : o.policies) {
+    for (const std::string& spec : policies::split_policy_list(list)) contenders.push_back(context.registry.create(spec));
+  }
+  const unsigned threads = o.batch.evaluator_options("").threads;
+  for (const auto& policy : contenders) o.scenario.check_posterior_memory(*policy, threads);
   const eval::Scenario scenario = o.scenario.scenario();
   const std::uint64_t episodes = o.batch.episode_count();
-  o.batch.evaluator_options("");  // validates seed and threads
+  o.batch.rollout_count(scenario);  // refuses --rollouts for a world without a posterior now, not after the run
   const auto json = open_output(o.batch.json, "--json");
   const auto csv = open_output(o.batch.csv, "--csv");
   std::vector<eval::RunConfig> runs;
@@ -47,7 +51,7 @@ void run_compare(const CompareOptions& o) {
   }
   eval::print_table(std::cout, reports);
   if (json) {
-    *json << eval::to_json(std::span<const eval::Report>(reports)).dump(2) << "\n";
+    *json << json_document(context, "compare", eval::to_json(std::span<const eval::Report>(reports))).dump(2) << "\n";
     close_output(*json, o.batch.json);
   }
   if (csv) {
@@ -62,16 +66,20 @@ void run_compare(const CompareOptions& o) {
 
 }  // namespace
 
-void add_compare_command(CLI::App& app) {
+void add_compare_command(CLI::App& app, const CommandContext& context) {
   auto options = std::make_shared<CompareOptions>();
   CLI::App* command = app.add_subcommand("compare", "Compare several policies on the same episodes");
-  command->add_option("--policies", options->policies, "Comma-separated policy specs, e.g. passive,cone,pruned:p_c=0.02")
-      ->required();
+  command
+      ->add_option("--policies", options->policies,
+                   "Policy specs NAME or NAME:k=v,k=v, separated by ';' or ',' (a k=v after ',' belongs to the "
+                   "spec before it), or --policies repeated; e.g. 'passive;cone;pruned:p_c=0.02,p_r=0.5'")
+      ->required()
+      ->allow_extra_args(false);
   add_scenario_options(*command, options->scenario);
   add_batch_options(*command, options->batch);
   add_rollout_options(*command, options->batch);
   add_recording_options(*command, options->batch);
-  command->callback([options] { run_compare(*options); });
+  command->callback([options, &context] { run_compare(*options, context); });
 }
 
 }  // namespace olfsearch::cli

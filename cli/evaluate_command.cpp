@@ -6,6 +6,7 @@
 #include "cli/batch_recorder.hpp"
 #include "cli/command.hpp"
 #include "cli/options.hpp"
+#include "cli/provenance.hpp"
 #include "eval/records_csv.hpp"
 #include "eval/report.hpp"
 #include "policies/registry.hpp"
@@ -20,11 +21,13 @@ struct EvaluateOptions {
   BatchOptions batch;
 };
 
-void run_evaluate(const EvaluateOptions& o) {
-  const auto policy = policies::builtin_registry().create(o.policy);
+void run_evaluate(const EvaluateOptions& o, const CommandContext& context) {
+  const auto policy = context.registry.create(o.policy);
+  const eval::EvaluatorOptions options = o.batch.evaluator_options(policy->name());
+  o.scenario.check_posterior_memory(*policy, options.threads);  // before the scenario allocates anything
   const eval::Scenario scenario = o.scenario.scenario();
   const std::uint64_t episodes = o.batch.episode_count();
-  const eval::EvaluatorOptions options = o.batch.evaluator_options(policy->name());
+  o.batch.rollout_count(scenario);  // refuses --rollouts for a world without a posterior now, not after the run
   const auto json = open_output(o.batch.json, "--json");
   const auto csv = open_output(o.batch.csv, "--csv");
   BatchRecorder recorder(o.batch, "evaluate", {planned_run(scenario, *policy, episodes, options.seed)});
@@ -34,7 +37,7 @@ void run_evaluate(const EvaluateOptions& o) {
   add_rollouts(report, scenario, *policy, o.batch);
   eval::print_table(std::cout, std::span(&report, 1));
   if (json) {
-    *json << eval::to_json(report).dump(2) << "\n";
+    *json << json_document(context, "evaluate", nlohmann::json::array({eval::to_json(report)})).dump(2) << "\n";
     close_output(*json, o.batch.json);
   }
   if (csv) {
@@ -47,7 +50,7 @@ void run_evaluate(const EvaluateOptions& o) {
 
 }  // namespace
 
-void add_evaluate_command(CLI::App& app) {
+void add_evaluate_command(CLI::App& app, const CommandContext& context) {
   auto options = std::make_shared<EvaluateOptions>();
   CLI::App* command = app.add_subcommand("evaluate", "Evaluate one policy over many episodes");
   command->add_option("--policy", options->policy, "Policy spec NAME or NAME:k=v,k=v (see `olfsearch policies`)")
@@ -56,7 +59,7 @@ void add_evaluate_command(CLI::App& app) {
   add_batch_options(*command, options->batch);
   add_rollout_options(*command, options->batch);
   add_recording_options(*command, options->batch);
-  command->callback([options] { run_evaluate(*options); });
+  command->callback([options, &context] { run_evaluate(*options, context); });
 }
 
 }  // namespace olfsearch::cli

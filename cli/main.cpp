@@ -3,9 +3,14 @@
 #include <exception>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "cli/command.hpp"
+#include "cli/plugins.hpp"
+#include "cli/provenance.hpp"
+#include "cli/suggestions.hpp"
 #include "eval/distributed.hpp"
+#include "policies/registry.hpp"
 
 namespace {
 
@@ -24,19 +29,36 @@ int main(int argc, char** argv) {
   // results as rank 0 and keep quiet: only rank 0 prints and writes files.
   const olfsearch::eval::MpiSession mpi(argc, argv);
   if (mpi.rank() != 0) std::cout.setstate(std::ios::badbit);
+
+  // The one registry of this run: the library's policies, then the plugins' (their
+  // option's callback runs while parsing, before any subcommand's callback).
+  olfsearch::policies::Registry registry = olfsearch::policies::builtin_registry();
+  const olfsearch::cli::CommandContext context{registry, olfsearch::cli::command_line_text(argc, argv)};
+
   CLI::App app{"olfsearch: Bayesian olfactory search at high Reynolds number"};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Show help for every subcommand");
+  app.set_version_flag("--version", olfsearch::cli::version_line(), "Show the version and git commit, then exit");
+  app.set_config("--config", "",
+                 "Read options from FILE, TOML or INI: top-level keys for these options, a [command] section "
+                 "for a command's (e.g. [evaluate] episodes = 2000); the command line overrides the file");
+  app.allow_config_extras(CLI::config_extras_mode::error);
+  std::vector<std::string> plugins;
+  app.add_option("--plugin", plugins,
+                 "Load policies from the shared library FILE (policies/plugin.hpp); repeat for several")
+      ->type_name("FILE")
+      ->allow_extra_args(false)
+      ->each([&registry](const std::string& path) { olfsearch::cli::load_plugin(path, registry); });
 
-  olfsearch::cli::add_plume_command(app);
-  olfsearch::cli::add_policies_command(app);
-  olfsearch::cli::add_evaluate_command(app);
-  olfsearch::cli::add_compare_command(app);
-  olfsearch::cli::add_trajectory_command(app);
-  olfsearch::cli::add_tune_command(app);
-  olfsearch::cli::add_report_command(app);
-  olfsearch::cli::add_scaling_command(app);
-  olfsearch::cli::add_reproduce_command(app);
+  olfsearch::cli::add_plume_command(app, context);
+  olfsearch::cli::add_policies_command(app, context);
+  olfsearch::cli::add_evaluate_command(app, context);
+  olfsearch::cli::add_compare_command(app, context);
+  olfsearch::cli::add_trajectory_command(app, context);
+  olfsearch::cli::add_tune_command(app, context);
+  olfsearch::cli::add_report_command(app, context);
+  olfsearch::cli::add_scaling_command(app, context);
+  olfsearch::cli::add_reproduce_command(app, context);
 
   try {
     app.parse(argc, argv);
@@ -48,7 +70,9 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // Every rank parses the same arguments and fails alike: one of them says so.
-    if (mpi.rank() == 0) write_error_line(std::string("olfsearch: ") + e.what() + " (see olfsearch --help)");
+    if (mpi.rank() == 0) {
+      write_error_line("olfsearch: " + olfsearch::cli::parse_error_line(app, e) + " (see olfsearch --help)");
+    }
     return 2;
   } catch (const std::exception& e) {
     const std::string who = mpi.size() > 1 ? "olfsearch (rank " + std::to_string(mpi.rank()) + ")" : "olfsearch";

@@ -1,16 +1,22 @@
 #include "cli/options.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 
 #include <unistd.h>
 
 #include "cli/command.hpp"
+#include "cli/threads.hpp"
+#include "cli/validators.hpp"
 #include "eval/distributed.hpp"
+#include "eval/episode_record.hpp"
 #include "eval/survival_estimator.hpp"
+#include "inference/lattice_likelihood.hpp"
 
 namespace olfsearch::cli {
 
@@ -78,9 +84,9 @@ eval::LatticeScenarioConfig ScenarioOptions::config() const {
   if (c.start.y < 1) {
     throw UsageError("--start must lie downwind of the source at (0,0), i.e. Y >= 1, got " + start);
   }
-  c.max_steps = static_cast<long>(parse_integer(max_steps, "--max-steps", 1, std::numeric_limits<long>::max()));
+  c.max_steps = max_steps;
   c.likelihood = likelihood;
-  c.prior_depth = static_cast<int>(parse_integer(prior_depth, "--prior-depth", 0, 1'000'000));
+  c.prior_depth = prior_depth;
   if (!wind.empty()) c.wind = plume::parse_wind(wind);
   c.validate();
   return c;
@@ -95,9 +101,54 @@ eval::IsotropicScenarioConfig ScenarioOptions::isotropic_config() const {
   if (!hit_levels.empty()) {
     c.model.hit_levels = static_cast<int>(parse_integer(hit_levels, "--hit-levels", 2, plume::kMaxIsotropicHitLevels));
   }
-  c.max_steps = static_cast<long>(parse_integer(max_steps, "--max-steps", 1, std::numeric_limits<long>::max()));
+  c.max_steps = max_steps;
   c.validate();
   return c;
+}
+
+namespace {
+
+std::string gigabytes(double bytes) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g GB", bytes / 1e9);
+  return buffer;
+}
+
+}  // namespace
+
+std::uint64_t physical_memory_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES);
+  const long page_size = sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || page_size <= 0) return 0;
+  return static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page_size);
+}
+
+void ScenarioOptions::check_posterior_memory(const policies::Policy& policy, unsigned threads) const {
+  if (policy.needs() != policies::BeliefNeed::posterior) return;
+  const double memory = static_cast<double>(physical_memory_bytes());
+  if (memory <= 0.0) return;
+  // A lower bound of what the run holds: one posterior per worker thread, 8 bytes a cell
+  // (the likelihood tables and the planners' scratch come on top).
+  const auto refuse_beyond = [&](double cells, const std::string& options, const std::string& grid) {
+    const double bytes = 8.0 * cells * std::max(threads, 1U);
+    if (bytes > memory) {
+      throw UsageError(options + ": the posterior of " + policy.name() + " over " + grid + " would need at least " +
+                       gigabytes(bytes) + " on " + std::to_string(std::max(threads, 1U)) +
+                       " thread(s), more than this machine's " + gigabytes(memory) +
+                       " (the limit: 8 bytes a cell per thread within the machine's memory)");
+    }
+  };
+  if (isotropic()) {
+    const plume::IsotropicParams p = isotropic_config().model.resolved();
+    refuse_beyond(std::pow(static_cast<double>(p.grid_size), p.dims), "--grid/--dims",
+                  std::to_string(p.grid_size) + "^" + std::to_string(p.dims) + " cells");
+    return;
+  }
+  if (model != "lattice" || start.empty()) return;
+  const double depth = static_cast<double>(config().resolved_prior_depth());
+  // The prior is the contact's cone, depth rows deep and up to 2 depth + 1 cells wide.
+  refuse_beyond((depth + 1.0) * (2.0 * depth + 1.0), "--start/--prior-depth",
+                "a prior " + std::to_string(static_cast<long long>(depth)) + " rows deep");
 }
 
 eval::Scenario ScenarioOptions::scenario() const {
@@ -118,22 +169,33 @@ eval::Scenario ScenarioOptions::scenario() const {
   throw UsageError("--model expects lattice or isotropic, got '" + model + "'");
 }
 
-std::uint64_t BatchOptions::episode_count() const { return parse_unsigned(episodes, "--episodes", 1); }
+std::uint64_t BatchOptions::episode_count() const {
+  const double bytes = static_cast<double>(episodes) * static_cast<double>(sizeof(eval::EpisodeRecord));
+  const double memory = static_cast<double>(physical_memory_bytes());
+  if (memory > 0.0 && bytes > memory) {
+    throw UsageError("--episodes " + std::to_string(episodes) + ": the run keeps a record of " +
+                     std::to_string(sizeof(eval::EpisodeRecord)) + " bytes per episode, " + gigabytes(bytes) +
+                     ", more than this machine's " + gigabytes(memory) + " (the limit: about " +
+                     std::to_string(static_cast<std::uint64_t>(memory / sizeof(eval::EpisodeRecord))) +
+                     " episodes here; split the run with --checkpoint or several seeds)");
+  }
+  return episodes;
+}
 
 std::uint64_t BatchOptions::rollout_count(const eval::Scenario& scenario) const {
   if (rollouts == "auto") {
     const bool exact = scenario.belief && scenario.belief->exact();
     return exact && eval::process_count() == 1 ? episode_count() : 0;
   }
-  const std::uint64_t n = parse_unsigned(rollouts, "--rollouts", 0);
+  const std::uint64_t n = parse_unsigned(rollouts, "--rollouts", 0);  // checked by the parser already
   if (n > 0 && !scenario.belief) throw UsageError("--rollouts needs a world that offers a posterior");
   return n;
 }
 
 eval::EvaluatorOptions BatchOptions::evaluator_options(const std::string& label) const {
   eval::EvaluatorOptions o;
-  o.seed = parse_unsigned(seed, "--seed", 0);
-  o.threads = static_cast<unsigned>(parse_integer(threads, "--threads", 0, 1024));
+  o.seed = seed;
+  o.threads = resolve_threads(threads);
   if (isatty(STDERR_FILENO) != 0) o.progress = &std::cerr;
   o.progress_label = label;
   return o;
@@ -144,41 +206,62 @@ void add_scenario_options(CLI::App& command, ScenarioOptions& options) {
       .add_option("--model", options.model,
                   "World: lattice (the paper's plume) or isotropic (the Poisson-hit benchmark of Loisy & Eloy "
                   "2022; alone it means --dims 2 --lambda 1 --intensity 2)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::IsMember(std::vector<std::string>{"lattice", "isotropic"}));
   command.add_option("--max-steps", options.max_steps, "Step limit per episode (censored beyond)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->transform(count_in(1, static_cast<std::uint64_t>(std::numeric_limits<long>::max())));
   options.lattice_flags = {
       command.add_option("--start", options.start,
-                         "Lattice: start X,Y (downwind of the source at 0,0: Y >= 1); required for --model lattice"),
+                         "Lattice: start X,Y (downwind of the source at 0,0: Y >= 1); required for --model lattice")
+          ->check(site_text()),
       command.add_option("--likelihood", options.likelihood, "Lattice: posterior likelihood, gauss (Eq. 1) or exact")
-          ->capture_default_str(),
-      command.add_option("--wind", options.wind, "Lattice: wind increments pL,p0,pR (default 1/3 each)"),
+          ->capture_default_str()
+          ->check(CLI::IsMember(inference::lattice_likelihood_names())),
+      command.add_option("--wind", options.wind, "Lattice: wind increments pL,p0,pR (default 1/3 each)")
+          ->check(wind_text()),
       command
           .add_option("--prior-depth", options.prior_depth,
                       "Lattice: rows of the prior upwind of the first contact (0: twice Y)")
-          ->capture_default_str(),
+          ->capture_default_str()
+          ->transform(whole_in(0, 1'000'000)),
   };
   options.isotropic_flags = {
-      command.add_option("--dims", options.dims, "Isotropic: dimensions, 1, 2 or 3 (default 2)"),
-      command.add_option("--lambda", options.lambda,
-                         "Isotropic: dispersion length L in cells, > 0.5 in 1-2 D, > 0 in 3-D (default 1)"),
-      command.add_option("--intensity", options.intensity,
-                         "Isotropic: source intensity I, hits per step scale (default 2)"),
-      command.add_option("--grid", options.grid,
-                         "Isotropic: cells per side, odd >= 3 (default: the smallest that holds the source "
-                         "with probability 0.999 after any first hit)"),
-      command.add_option("--hit-levels", options.hit_levels,
-                         "Isotropic: hit levels H >= 2, the top one meaning H - 1 or more "
-                         "(default ceil(mu(1) + sqrt(mu(1))) + 1)"),
+      command.add_option("--dims", options.dims, "Isotropic: dimensions, 1, 2 or 3 (default 2)")
+          ->transform(whole_in(1, 3))
+          ->type_name("INT"),
+      command
+          .add_option("--lambda", options.lambda,
+                      "Isotropic: dispersion length L in cells, > 0.5 in 1-2 D, > 0 in 3-D (default 1)")
+          ->check(finite_real())
+          ->type_name("FLOAT"),
+      command
+          .add_option("--intensity", options.intensity, "Isotropic: source intensity I, hits per step scale (default 2)")
+          ->check(finite_real())
+          ->type_name("FLOAT"),
+      command
+          .add_option("--grid", options.grid,
+                      "Isotropic: cells per side, odd >= 3 (default: the smallest that holds the source "
+                      "with probability 0.999 after any first hit)")
+          ->transform(whole_in(3, 1'000'001))
+          ->type_name("INT"),
+      command
+          .add_option("--hit-levels", options.hit_levels,
+                      "Isotropic: hit levels H >= 2, the top one meaning H - 1 or more "
+                      "(default ceil(mu(1) + sqrt(mu(1))) + 1)")
+          ->transform(whole_in(2, plume::kMaxIsotropicHitLevels))
+          ->type_name("INT"),
   };
 }
 
 void add_batch_options(CLI::App& command, BatchOptions& options) {
-  command.add_option("--episodes", options.episodes, "Number of episodes")->capture_default_str();
+  command.add_option("--episodes", options.episodes, "Number of episodes (1e4 is 10000)")
+      ->capture_default_str()
+      ->transform(count_in(1, kMaxEpisodes));
   command.add_option("--seed", options.seed, "Run seed (episode i draws from stream (seed, i))")
-      ->capture_default_str();
-  command.add_option("--threads", options.threads, "Worker threads (0: one per hardware thread)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->transform(unsigned_in(0, std::numeric_limits<std::uint64_t>::max()));
+  add_threads_option(command, options.threads);
   command.add_option("--json", options.json, "Write the JSON report to FILE");
   command.add_option("--csv", options.csv, "Write one CSV row per episode to FILE");
 }
@@ -199,7 +282,8 @@ void add_rollout_options(CLI::App& command, BatchOptions& options) {
       .add_option("--rollouts", options.rollouts,
                   "Rollouts for the variance-reduced mean and miss probability (Loisy & Eloy 2022): a number, "
                   "or auto (as many as episodes for --model isotropic, none for the lattice)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->transform(count_or("auto", 0, kMaxEpisodes));
 }
 
 void add_recording_options(CLI::App& command, BatchOptions& options) {

@@ -1,8 +1,9 @@
 #pragma once
 // Option parsing shared by the commands that run episodes (evaluate, compare, trajectory,
-// and later scaling and tune). Numbers are taken as text and parsed here, strictly, so that
-// "--start 1,x", "--episodes -3" or "--seed 010" get one clear message rather than a
-// silent wrap-around or an octal reading.
+// scaling, tune). Every value is checked by the parser (cli/validators.hpp), so that
+// "--start 1,x", "--episodes -3" or "--rollouts abc" get one clear message before any
+// work, rather than a silent wrap-around or a failure after the run; counts are typed
+// numbers, compound values ("X,Y", "pL,p0,pR") text checked at parse time.
 
 #include <cstdint>
 #include <fstream>
@@ -23,6 +24,11 @@ namespace olfsearch::cli {
 // Defaults of the command line (DESIGN §5).
 inline constexpr std::uint64_t kDefaultEpisodes = 1000;
 inline constexpr std::uint64_t kDefaultSeed = 1;
+// The most episodes of one run: each keeps a record (eval/episode_record.hpp) in memory,
+// and the run's records must also fit in this machine's memory (BatchOptions::episode_count).
+inline constexpr std::uint64_t kMaxEpisodes = 1'000'000'000;
+// The most worker threads --threads accepts.
+inline constexpr unsigned kMaxThreads = 1024;
 
 // "X,Y" -> a site; throws UsageError naming `option` for anything else.
 plume::Site parse_site(const std::string& text, const std::string& option);
@@ -38,13 +44,13 @@ double parse_real(const std::string& text, const std::string& option);
 // Eloy (eval/isotropic_scenario.hpp). Each model's own options are refused for the other.
 struct ScenarioOptions {
   std::string model = "lattice";  // lattice | isotropic
-  std::string max_steps = std::to_string(eval::kDefaultMaxSteps);
+  long max_steps = eval::kDefaultMaxSteps;
   // The lattice's.
   std::string start;  // "X,Y", required
   std::string likelihood = "gauss";
   std::string wind;  // "pL,p0,pR"; empty: 1/3 each
-  std::string prior_depth = "0";
-  // The isotropic model's; empty: eval/isotropic_scenario.hpp's defaults (2-D, lambda 1,
+  int prior_depth = 0;
+  // The isotropic model's, checked by the parser; empty: eval/isotropic_scenario.hpp's defaults (2-D, lambda 1,
   // intensity 2) and plume/isotropic_model.hpp's default grid size and hit levels.
   std::string dims;
   std::string lambda;
@@ -64,13 +70,18 @@ struct ScenarioOptions {
   // The scenario of the chosen model; throws as config() and isotropic_config() do, and
   // UsageError for an unknown model or an option of the other model.
   eval::Scenario scenario() const;
+  // Refuses, naming the options and the limit, a scenario whose posterior (for a policy
+  // that needs one, on `threads` workers) would not fit in this machine's memory: the
+  // lattice's grows as the square of the prior depth (twice the start's Y by default),
+  // the isotropic model's as --grid to the power --dims.
+  void check_posterior_memory(const policies::Policy& policy, unsigned threads) const;
 };
 
 // The options of a batch of episodes.
 struct BatchOptions {
-  std::string episodes = std::to_string(kDefaultEpisodes);
-  std::string seed = std::to_string(kDefaultSeed);
-  std::string threads = "0";
+  std::uint64_t episodes = kDefaultEpisodes;
+  std::uint64_t seed = kDefaultSeed;
+  unsigned threads = 0;  // 0: cli/threads.hpp's usable_threads()
   std::string json;  // file for the JSON report; empty: none
   std::string csv;   // file for the per-episode records; empty: none
   std::string checkpoint;  // file of finished episodes to resume from (add_recording_options)
@@ -81,9 +92,12 @@ struct BatchOptions {
   // of one process, and none otherwise; a number runs that many (add_rollout_options).
   std::string rollouts = "auto";
 
+  // The episodes; throws UsageError naming --episodes when their records would not fit in
+  // this machine's memory.
   std::uint64_t episode_count() const;
   std::uint64_t rollout_count(const eval::Scenario& scenario) const;
-  // Seed and threads, and a progress line on stderr when stderr is a terminal.
+  // Seed and threads (0 resolved by cli/threads.hpp), and a progress line on stderr when
+  // stderr is a terminal.
   eval::EvaluatorOptions evaluator_options(const std::string& label) const;
 };
 
@@ -100,6 +114,9 @@ void add_recording_options(CLI::App& command, BatchOptions& options);
 // a count of 0.
 void add_rollouts(eval::Report& report, const eval::Scenario& scenario, const policies::Policy& policy,
                   const BatchOptions& options);
+
+// Bytes of memory this machine has (0 when unknown: then no memory check refuses).
+std::uint64_t physical_memory_bytes();
 
 // An output file, opened before any work so that an unwritable path fails at once.
 // Returns null for an empty path, and on the ranks of an MPI job other than 0 (only

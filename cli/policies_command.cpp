@@ -15,8 +15,7 @@ std::string number(double v) {
   return buffer;
 }
 
-void list_policies(std::ostream& out) {
-  const policies::Registry registry = policies::builtin_registry();
+void list_policies(const policies::Registry& registry, std::ostream& out) {
   for (const policies::PolicyEntry& entry : registry.entries()) {
     const std::unique_ptr<policies::Policy> policy = entry.factory();
     out << entry.name << "\n  " << entry.summary << "\n  belief: "
@@ -30,14 +29,15 @@ void list_policies(std::ostream& out) {
     }
     out << "\n";
   }
-  out << "Set parameters with --policy NAME:k=v,k=v (e.g. pruned:p_c=0.02).\n";
+  out << "Set parameters with --policy NAME:k=v,k=v (e.g. pruned:p_c=0.02); list specs for compare with ';' "
+         "(e.g. --policies 'cone;pruned:p_c=0.02,p_r=0.5').\n";
 }
 
 }  // namespace
 
-void add_policies_command(CLI::App& app) {
+void add_policies_command(CLI::App& app, const CommandContext& context) {
   CLI::App* command = app.add_subcommand("policies", "List every policy with its parameters");
-  command->callback([] { list_policies(std::cout); });
+  command->callback([&context] { list_policies(context.registry, std::cout); });
 }
 
 }  // namespace olfsearch::cli

@@ -10,6 +10,7 @@
 
 #include "cli/command.hpp"
 #include "cli/options.hpp"
+#include "cli/provenance.hpp"
 #include "eval/records_csv.hpp"
 #include "eval/report.hpp"
 #include "eval/results_store.hpp"
@@ -60,7 +61,7 @@ void list_experiments(const eval::ResultsStore& store, std::ostream& out) {
 }
 
 void compare_experiments(const eval::ResultsStore& store, const std::vector<std::int64_t>& ids,
-                         const ReportOptions& o, std::ostream& out) {
+                         const ReportOptions& o, const CommandContext& context, std::ostream& out) {
   const auto json = open_output(o.json, "--json");
   const auto csv = open_output(o.csv, "--csv");
   std::vector<eval::Report> reports;
@@ -81,7 +82,7 @@ void compare_experiments(const eval::ResultsStore& store, const std::vector<std:
   if (json) {
     nlohmann::json list = eval::to_json(std::span<const eval::Report>(reports));
     for (std::size_t k = 0; k < reports.size(); ++k) list[k]["experiment"] = experiment_of[k];
-    *json << list.dump(2) << "\n";
+    *json << json_document(context, "report", std::move(list)).dump(2) << "\n";
     close_output(*json, o.json);
   }
   if (csv) {
@@ -98,7 +99,7 @@ void compare_experiments(const eval::ResultsStore& store, const std::vector<std:
   }
 }
 
-void run_report(const ReportOptions& o) {
+void run_report(const ReportOptions& o, const CommandContext& context) {
   if (o.experiments.empty() && (!o.json.empty() || !o.csv.empty())) {
     throw UsageError("--json and --csv export chosen experiments: add --experiments ID,ID,...");
   }
@@ -109,7 +110,7 @@ void run_report(const ReportOptions& o) {
     if (ids.empty()) {
       list_experiments(*store, std::cout);
     } else {
-      compare_experiments(*store, ids, o, std::cout);
+      compare_experiments(*store, ids, o, context, std::cout);
     }
   } catch (const eval::ResultsStoreError& e) {
     throw UsageError(std::string("--db: ") + e.what());
@@ -118,16 +119,27 @@ void run_report(const ReportOptions& o) {
 
 }  // namespace
 
-void add_report_command(CLI::App& app) {
+void add_report_command(CLI::App& app, const CommandContext& context) {
   auto options = std::make_shared<ReportOptions>();
   CLI::App* command = app.add_subcommand(
       "report", "List the experiments of a results store, or compare chosen ones (statistics from their records)");
   command->add_option("--db", options->db, "The SQLite results store (written by evaluate/compare --db)")
       ->required();
-  command->add_option("--experiments", options->experiments, "Experiment ids to compare, e.g. 3,5 (default: list all)");
+  command
+      ->add_option("--experiments", options->experiments, "Experiment ids to compare, e.g. 3,5 (default: list all)")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            try {
+              parse_ids(text);
+            } catch (const std::exception& e) {
+              return std::string(e.what());
+            }
+            return std::string();
+          },
+          "ID,ID,..."));
   command->add_option("--json", options->json, "Write the chosen experiments' JSON reports to FILE");
   command->add_option("--csv", options->csv, "Write the chosen experiments' per-episode records to FILE");
-  command->callback([options] { run_report(*options); });
+  command->callback([options, &context] { run_report(*options, context); });
 }
 
 }  // namespace olfsearch::cli

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -20,6 +21,8 @@
 
 #include "cli/command.hpp"
 #include "cli/options.hpp"
+#include "cli/threads.hpp"
+#include "cli/validators.hpp"
 #include "eval/distributed.hpp"
 #include "eval/reproduction.hpp"
 
@@ -32,8 +35,8 @@ namespace {
 struct ReproduceOptions {
   std::string out = "out";
   bool quick = false;
-  std::string threads = "0";
-  std::string seed = std::to_string(kDefaultSeed);
+  unsigned threads = 0;
+  std::uint64_t seed = kDefaultSeed;
 };
 
 // Runs `argv` (searched on PATH), its output shown or dropped; returns its exit status, or
@@ -123,8 +126,8 @@ void prepare_output(const std::filesystem::path& out) {
 void run_reproduce(const ReproduceOptions& o) {
   eval::ExperimentContext context;
   context.out = o.out;
-  context.seed = parse_unsigned(o.seed, "--seed", 0);
-  context.threads = static_cast<unsigned>(parse_integer(o.threads, "--threads", 0, 1024));
+  context.seed = o.seed;
+  context.threads = resolve_threads(o.threads);
   if (isatty(STDERR_FILENO) != 0) context.progress = &std::cerr;
   context.log = &std::cout;
   prepare_output(context.out);
@@ -155,15 +158,16 @@ void run_reproduce(const ReproduceOptions& o) {
 
 }  // namespace
 
-void add_reproduce_command(CLI::App& app) {
+void add_reproduce_command(CLI::App& app, const CommandContext&) {
   auto options = std::make_shared<ReproduceOptions>();
   CLI::App* command = app.add_subcommand(
       "reproduce", "Run every experiment of the paper: data (CSV, JSON), figures (PNG, SVG) and report.md");
   command->add_option("--out", options->out, "Output directory (created if absent)")->capture_default_str();
   command->add_flag("--quick", options->quick, "The small plan (minutes, what `make run` runs) instead of the full one");
-  command->add_option("--threads", options->threads, "Worker threads (0: one per hardware thread)")
-      ->capture_default_str();
-  command->add_option("--seed", options->seed, "Run seed of every experiment")->capture_default_str();
+  add_threads_option(*command, options->threads);
+  command->add_option("--seed", options->seed, "Run seed of every experiment")
+      ->capture_default_str()
+      ->transform(unsigned_in(0, std::numeric_limits<std::uint64_t>::max()));
   command->callback([options] { run_reproduce(*options); });
 }
 

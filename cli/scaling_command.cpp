@@ -1,6 +1,7 @@
 // `olfsearch scaling`: one policy at every y0 of a list, and power-law fits of its typical
 // search time against y0 (eval/reproduction_scaling.hpp); a table on stdout, JSON and the
 // plotting script's scaling.csv on request.
+#include <algorithm>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -10,7 +11,10 @@
 #include "cli/batch_recorder.hpp"
 #include "cli/command.hpp"
 #include "cli/options.hpp"
+#include "cli/provenance.hpp"
+#include "cli/validators.hpp"
 #include "eval/reproduction_scaling.hpp"
+#include "inference/lattice_likelihood.hpp"
 #include "policies/registry.hpp"
 
 namespace olfsearch::cli {
@@ -20,8 +24,8 @@ namespace {
 struct ScalingCommandOptions {
   std::string policy;
   std::string y0;
-  std::string x0 = "0";
-  std::string max_steps = std::to_string(eval::kDefaultMaxSteps);
+  int x0 = 0;
+  long max_steps = eval::kDefaultMaxSteps;
   std::string likelihood = "gauss";
   std::string wind;
   BatchOptions batch;
@@ -44,9 +48,9 @@ std::vector<int> parse_y0_list(const std::string& text) {
 eval::ScalingOptions scaling_options(const ScalingCommandOptions& o) {
   eval::ScalingOptions s;
   s.y0 = parse_y0_list(o.y0);
-  s.x0 = static_cast<int>(parse_integer(o.x0, "--x0", -10'000'000, 10'000'000));
+  s.x0 = o.x0;
   s.episodes = o.batch.episode_count();
-  s.max_steps = static_cast<long>(parse_integer(o.max_steps, "--max-steps", 1, std::numeric_limits<long>::max()));
+  s.max_steps = o.max_steps;
   s.likelihood = o.likelihood;
   if (!o.wind.empty()) s.wind = plume::parse_wind(o.wind);
   try {
@@ -57,10 +61,15 @@ eval::ScalingOptions scaling_options(const ScalingCommandOptions& o) {
   return s;
 }
 
-void run_scaling(const ScalingCommandOptions& o) {
-  const auto policy = policies::builtin_registry().create(o.policy);
+void run_scaling(const ScalingCommandOptions& o, const CommandContext& context) {
+  const auto policy = context.registry.create(o.policy);
   const eval::ScalingOptions options = scaling_options(o);
   const eval::EvaluatorOptions evaluator = o.batch.evaluator_options(policy->name());
+  if (policy->needs() == policies::BeliefNeed::posterior) {
+    ScenarioOptions farthest;  // the largest y0 holds the largest posterior
+    farthest.start = std::to_string(o.x0) + "," + std::to_string(*std::max_element(options.y0.begin(), options.y0.end()));
+    farthest.check_posterior_memory(*policy, evaluator.threads);
+  }
   // Every scenario is built (and so checked) before any file is opened or episode run.
   std::vector<eval::RunConfig> runs;
   for (std::size_t i = 0; i < options.y0.size(); ++i) {
@@ -81,7 +90,7 @@ void run_scaling(const ScalingCommandOptions& o) {
       });
   eval::print_scaling_table(std::cout, result);
   if (json) {
-    *json << eval::to_json(result).dump(2) << "\n";
+    *json << json_document(context, "scaling", nlohmann::json::array({eval::to_json(result)})).dump(2) << "\n";
     close_output(*json, o.batch.json);
   }
   if (csv) {
@@ -96,29 +105,44 @@ void run_scaling(const ScalingCommandOptions& o) {
 
 }  // namespace
 
-void add_scaling_command(CLI::App& app) {
+void add_scaling_command(CLI::App& app, const CommandContext& context) {
   auto options = std::make_shared<ScalingCommandOptions>();
   CLI::App* command = app.add_subcommand(
       "scaling", "Evaluate one policy at several distances y0 and fit its typical search time as A y0^k");
   command->add_option("--policy", options->policy, "Policy spec NAME or NAME:k=v,k=v (see `olfsearch policies`)")
       ->required();
   command->add_option("--y0", options->y0, "Comma-separated distances downwind of the source, e.g. 25,50,100,200")
-      ->required();
-  command->add_option("--x0", options->x0, "Crosswind offset of every start")->capture_default_str();
+      ->required()
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            try {
+              parse_y0_list(text);
+            } catch (const std::exception& e) {
+              const std::string reason = e.what();
+              return reason.rfind("--y0 ", 0) == 0 ? reason.substr(5) : reason;
+            }
+            return std::string();
+          },
+          "Y,Y,..."));
+  command->add_option("--x0", options->x0, "Crosswind offset of every start")
+      ->capture_default_str()
+      ->transform(whole_in(-10'000'000, 10'000'000));
   command->add_option("--max-steps", options->max_steps, "Step limit per episode (censored beyond)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->transform(count_in(1, static_cast<std::uint64_t>(std::numeric_limits<long>::max())));
   command->add_option("--likelihood", options->likelihood, "Posterior likelihood, gauss (Eq. 1) or exact")
-      ->capture_default_str();
-  command->add_option("--wind", options->wind, "Wind increments pL,p0,pR (default 1/3 each)");
+      ->capture_default_str()
+      ->check(CLI::IsMember(inference::lattice_likelihood_names()));
+  command->add_option("--wind", options->wind, "Wind increments pL,p0,pR (default 1/3 each)")->check(wind_text());
   add_batch_options(*command, options->batch);
   add_recording_options(*command, options->batch);
   // --json and --csv say what they hold here (add_batch_options describes evaluate's).
   command->get_option("--json")->description(
-      "Write {policy, x0, runs: [one evaluate-style object per y0], fit (the median's), fits: {median, mean, t_s}} "
-      "to FILE");
+      "Write the study, {policy, x0, runs: [one evaluate-style object per y0], fit (the median's), fits: {median, "
+      "mean, t_s}}, as the one element of the results list (cli/provenance.hpp) to FILE");
   command->get_option("--csv")->description(
       "Write one row per y0 (docs/plots/README.md's scaling.csv: median with its interval, mean, fitted t_s) to FILE");
-  command->callback([options] { run_scaling(*options); });
+  command->callback([options, &context] { run_scaling(*options, context); });
 }
 
 }  // namespace olfsearch::cli

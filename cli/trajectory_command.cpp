@@ -1,10 +1,12 @@
 // `olfsearch trajectory`: one episode, site by site, with what was sensed at each.
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <string>
 
 #include "cli/command.hpp"
 #include "cli/options.hpp"
+#include "cli/validators.hpp"
 #include "eval/episode.hpp"
 #include "policies/registry.hpp"
 
@@ -15,8 +17,8 @@ namespace {
 struct TrajectoryOptions {
   std::string policy;
   ScenarioOptions scenario;
-  std::string seed = std::to_string(kDefaultSeed);
-  std::string episode = "0";
+  std::uint64_t seed = kDefaultSeed;
+  std::uint64_t episode = 0;
   std::string csv;
 };
 
@@ -39,11 +41,12 @@ void write_table(std::ostream& out, const eval::Trajectory& t) {
   }
 }
 
-void run_trajectory(const TrajectoryOptions& o) {
-  const auto policy = policies::builtin_registry().create(o.policy);
+void run_trajectory(const TrajectoryOptions& o, const CommandContext& context) {
+  const auto policy = context.registry.create(o.policy);
+  o.scenario.check_posterior_memory(*policy, 1);  // before the scenario allocates anything
   const eval::Scenario scenario = o.scenario.scenario();
-  const std::uint64_t seed = parse_unsigned(o.seed, "--seed", 0);
-  const std::uint64_t episode = parse_unsigned(o.episode, "--episode", 0);
+  const std::uint64_t seed = o.seed;
+  const std::uint64_t episode = o.episode;
   const auto csv = open_output(o.csv, "--csv");
   // The evaluator's checks (a posterior where needed, a world the policy accepts).
   const eval::Evaluator checked(scenario, *policy, {});
@@ -64,16 +67,19 @@ void run_trajectory(const TrajectoryOptions& o) {
 
 }  // namespace
 
-void add_trajectory_command(CLI::App& app) {
+void add_trajectory_command(CLI::App& app, const CommandContext& context) {
   auto options = std::make_shared<TrajectoryOptions>();
   CLI::App* command = app.add_subcommand("trajectory", "Show the sites one episode visits and the hits it makes");
   command->add_option("--policy", options->policy, "Policy spec NAME or NAME:k=v,k=v")->required();
   add_scenario_options(*command, options->scenario);
-  command->add_option("--seed", options->seed, "Run seed, as in evaluate")->capture_default_str();
+  command->add_option("--seed", options->seed, "Run seed, as in evaluate")
+      ->capture_default_str()
+      ->transform(unsigned_in(0, std::numeric_limits<std::uint64_t>::max()));
   command->add_option("--episode", options->episode, "Episode index within the run (as in evaluate's CSV)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->transform(unsigned_in(0, std::numeric_limits<std::uint64_t>::max()));
   command->add_option("--csv", options->csv, "Write step,x,y,hits,dx to FILE instead of the table");
-  command->callback([options] { run_trajectory(*options); });
+  command->callback([options, &context] { run_trajectory(*options, context); });
 }
 
 }  // namespace olfsearch::cli

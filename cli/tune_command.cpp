@@ -11,6 +11,8 @@
 
 #include "cli/command.hpp"
 #include "cli/options.hpp"
+#include "cli/provenance.hpp"
+#include "cli/validators.hpp"
 #include "eval/tune_report.hpp"
 #include "eval/tuner.hpp"
 #include "policies/registry.hpp"
@@ -23,20 +25,30 @@ struct TuneOptions {
   std::string policy;
   std::vector<std::string> params;
   std::string algorithm = "sbplx";
-  std::string max_evals = "50";
+  int max_evals = 50;
   std::string objective = "mean";
   std::string max_miss;  // empty: no cap
   std::string cap_on = "estimate";
-  std::string fresh_episodes = "0";
+  std::uint64_t fresh_episodes = 0;
   bool no_restarts = false;
   ScenarioOptions scenario;
   BatchOptions batch;
 };
 
-double parse_probability(const std::string& text, const std::string& option) {
-  const double value = parse_real(text, option);
-  if (value < 0.0 || value > 1.0) throw UsageError(option + " must lie in [0, 1], got " + text);
-  return value;
+// A parse-time check that `parse` accepts the value (the library's own parser, so that the
+// names it knows are listed once, in the library).
+template <class Parse>
+CLI::Validator accepted_by(Parse parse, std::string description) {
+  return CLI::Validator(
+      [parse](std::string& text) {
+        try {
+          parse(text);
+        } catch (const std::exception& e) {
+          return std::string(e.what());
+        }
+        return std::string();
+      },
+      std::move(description));
 }
 
 eval::TunerOptions tuner_options(const TuneOptions& o) {
@@ -44,11 +56,11 @@ eval::TunerOptions tuner_options(const TuneOptions& o) {
   for (const std::string& p : o.params) t.ranges.push_back(eval::parse_parameter_range(p));
   t.algorithm = eval::parse_tune_algorithm(o.algorithm);
   t.statistic = eval::parse_tune_statistic(o.objective);
-  t.max_evaluations = static_cast<int>(parse_integer(o.max_evals, "--max-evals", 1, 1'000'000));
-  t.max_miss = o.max_miss.empty() ? 1.0 : parse_probability(o.max_miss, "--max-miss");
+  t.max_evaluations = o.max_evals;
+  t.max_miss = o.max_miss.empty() ? 1.0 : parse_real(o.max_miss, "--max-miss");  // in [0, 1]: checked by the parser
   t.cap_on = eval::parse_cap_on(o.cap_on);
   t.episodes = o.batch.episode_count();
-  t.fresh_episodes = parse_unsigned(o.fresh_episodes, "--fresh-episodes", 0);
+  t.fresh_episodes = o.fresh_episodes;
   t.restarts = !o.no_restarts;
   const eval::EvaluatorOptions evaluator = o.batch.evaluator_options("evaluation");
   t.seed = evaluator.seed;
@@ -57,10 +69,11 @@ eval::TunerOptions tuner_options(const TuneOptions& o) {
   return t;
 }
 
-void run_tune(const TuneOptions& o) {
-  const auto policy = policies::builtin_registry().create(o.policy);
-  const eval::Scenario scenario = o.scenario.scenario();
+void run_tune(const TuneOptions& o, const CommandContext& context) {
+  const auto policy = context.registry.create(o.policy);
   eval::TunerOptions options = tuner_options(o);
+  o.scenario.check_posterior_memory(*policy, options.threads);  // before the scenario allocates anything
+  const eval::Scenario scenario = o.scenario.scenario();
   options.validate(*policy);
   const auto json = open_output(o.batch.json, "--json");
   const auto csv = open_output(o.batch.csv, "--csv");
@@ -77,7 +90,7 @@ void run_tune(const TuneOptions& o) {
   const eval::TuneResult result = eval::tune(scenario, *policy, options);
   eval::print_tune_summary(std::cout, result);
   if (json) {
-    *json << eval::to_json(result).dump(2) << "\n";
+    *json << json_document(context, "tune", nlohmann::json::array({eval::to_json(result)})).dump(2) << "\n";
     close_output(*json, o.batch.json);
   }
   if (csv) {
@@ -89,7 +102,7 @@ void run_tune(const TuneOptions& o) {
 
 }  // namespace
 
-void add_tune_command(CLI::App& app) {
+void add_tune_command(CLI::App& app, const CommandContext& context) {
   auto options = std::make_shared<TuneOptions>();
   CLI::App* command = app.add_subcommand(
       "tune", "Tune a policy's parameters with NLopt for the least search time under a miss-rate cap");
@@ -98,27 +111,36 @@ void add_tune_command(CLI::App& app) {
       ->required();
   command->add_option("--param", options->params,
                       "A parameter to tune and its range, NAME=LO:HI or NAME=LO:HI:log (repeat for more)")
-      ->required();
+      ->required()
+      ->check(accepted_by(eval::parse_parameter_range, "NAME=LO:HI[:log]"));
   command->add_option("--algorithm", options->algorithm, "NLopt algorithm: sbplx, neldermead, bobyqa or cobyla")
-      ->capture_default_str();
-  command->add_option("--max-evals", options->max_evals, "Most evaluations of the objective")->capture_default_str();
+      ->capture_default_str()
+      ->check(accepted_by(eval::parse_tune_algorithm, ""));
+  command->add_option("--max-evals", options->max_evals, "Most evaluations of the objective")
+      ->capture_default_str()
+      ->transform(count_in(1, 1'000'000));
   command->add_option("--objective", options->objective,
                       "Search-time statistic over found episodes to minimise: mean, median or p90")
-      ->capture_default_str();
-  command->add_option("--max-miss", options->max_miss, "Cap on the miss rate, in [0, 1] (default: no cap)");
+      ->capture_default_str()
+      ->check(accepted_by(eval::parse_tune_statistic, ""));
+  command->add_option("--max-miss", options->max_miss, "Cap on the miss rate, in [0, 1] (default: no cap)")
+      ->check(real_in(0.0, 1.0))
+      ->type_name("FLOAT");
   command->add_option("--cap-on", options->cap_on,
                       "What the cap applies to: estimate (the episodes' miss rate) or upper95 (its upper 95% bound)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(accepted_by(eval::parse_cap_on, ""));
   command->add_option("--fresh-episodes", options->fresh_episodes,
                       "Episodes of the fresh re-evaluation of the best point (0: as --episodes)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->transform(count_in(0, kMaxEpisodes));
   command->add_flag("--no-restarts", options->no_restarts,
                     "Stop when the algorithm first converges, instead of restarting it from the best point");
   add_scenario_options(*command, options->scenario);
   add_batch_options(*command, options->batch);
   command->get_option("--json")->description("Write the tuning report (best point, fresh re-evaluation, trace) to FILE");
   command->get_option("--csv")->description("Write one CSV row per evaluation of the search (the trace) to FILE");
-  command->callback([options] { run_tune(*options); });
+  command->callback([options, &context] { run_tune(*options, context); });
 }
 
 }  // namespace olfsearch::cli
