@@ -14,6 +14,15 @@ option(OLFSEARCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(OLFSEARCH_BUILD_BENCHMARKS "Build the Google Benchmark kernels" ON)
 option(OLFSEARCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OLFSEARCH_NATIVE "Tune for the building machine (-march=native)" OFF)
+# CMake's own switch: the olfsearch libraries as shared objects (libolfsearch_*.so) instead
+# of static archives. Either way they are position-independent, so a policy plugin
+# (policies/plugin.hpp) may link them.
+option(BUILD_SHARED_LIBS "Build the olfsearch libraries as shared libraries" OFF)
+if(BUILD_SHARED_LIBS)
+  # The installed command and libraries find each other from PREFIX/bin and PREFIX/lib.
+  include(GNUInstallDirs)
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
 
 include(cmake/olfsearch_dependencies.cmake)
 include(cmake/olfsearch_module.cmake)
@@ -27,11 +36,13 @@ if(OLFSEARCH_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Modules, in the one direction their dependencies flow: plume <- inference <- policies <- eval <- cli.
+# Modules, in the one direction their dependencies flow: plume <- inference <- policies <- eval <- cli
+# (testing: the policy conformance checks, on eval).
 add_subdirectory(plume)
 add_subdirectory(inference)
 add_subdirectory(policies)
 add_subdirectory(eval)
+add_subdirectory(testing)
 add_subdirectory(cli)
 
 if(OLFSEARCH_BUILD_TESTS)

@@ -3,21 +3,24 @@
 # (examples/, docs/adding-a-policy.md):
 #
 #   PREFIX/bin/olfsearch
-#   PREFIX/include/olfsearch/{plume,inference,policies,eval}/*.hpp   included as "plume/site.hpp"
-#   PREFIX/lib/libolfsearch_*.a, PREFIX/lib/cmake/olfsearch/         olfsearch::plume ... ::eval
+#   PREFIX/include/olfsearch/{plume,inference,policies,eval,testing}/*.hpp   included as "plume/site.hpp"
+#   PREFIX/lib/libolfsearch_*.a (.so with BUILD_SHARED_LIBS), PREFIX/lib/cmake/olfsearch/
+#                                                 olfsearch::plume ... ::eval, ::testing (conformance checks)
 #   PREFIX/share/olfsearch/plots/                                    the plotting scripts
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(OLFSEARCH_INSTALL_TARGETS olfsearch_plume olfsearch_inference olfsearch_policies olfsearch_eval olfsearch_pcg)
+set(OLFSEARCH_INSTALL_TARGETS olfsearch_plume olfsearch_inference olfsearch_policies olfsearch_eval olfsearch_testing
+                               olfsearch_pcg)
 # Headers go under include/olfsearch/ so that generic module names (plume/, eval/) do not
 # land at the top of a shared include directory; the exported targets add that directory,
 # so that an outside project includes them exactly as the library does.
 install(TARGETS ${OLFSEARCH_INSTALL_TARGETS} EXPORT olfsearchTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/olfsearch)
-foreach(module plume inference policies eval)
+foreach(module plume inference policies eval testing)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/olfsearch/${module}
           FILES_MATCHING PATTERN "*.hpp")
 endforeach()

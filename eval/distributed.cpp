@@ -243,6 +243,9 @@ std::vector<EpisodeRecord> coordinate(const Evaluator& evaluator, std::vector<st
     done.fetch_add(1, std::memory_order_relaxed);
   };
 
+  // The progress line's clock starts before the local worker does (cf. Evaluator::run).
+  std::optional<ProgressLine> line;
+  if (options.progress != nullptr) line.emplace(*options.progress, dealer.size(), options.progress_label);
   std::exception_ptr local_failure;
   std::atomic<bool> local_failed{false};
   std::atomic<bool> local_running{true};
@@ -256,8 +259,6 @@ std::vector<EpisodeRecord> coordinate(const Evaluator& evaluator, std::vector<st
     local_running = false;
   });
 
-  std::optional<ProgressLine> line;
-  if (options.progress != nullptr) line.emplace(*options.progress, dealer.size(), options.progress_label);
   auto shown = Clock::now();
   try {
     for (int active = ranks - 1; (active > 0 && !local_failed) || local_running;) {
@@ -285,7 +286,8 @@ std::vector<EpisodeRecord> coordinate(const Evaluator& evaluator, std::vector<st
   }
   local.join();
   if (local_failure) std::rethrow_exception(local_failure);
-  if (line) line->finish(done);
+  if (line && options.progress_end == ProgressEnd::erase) line->erase();
+  if (line && options.progress_end == ProgressEnd::keep) line->finish(done);
   return collected;
 }
 

@@ -6,6 +6,7 @@
 #include <condition_variable>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -107,18 +108,25 @@ std::vector<EpisodeRecord> Evaluator::run(std::span<const std::uint64_t> indices
   if (thread_count == 1 && options_.progress == nullptr) {
     work(*clones.front());
   } else {
+    // The progress line's clock starts before the first worker does, so that its rate
+    // counts all the work (started after them, it could show millions per second).
+    std::optional<ProgressLine> line;
+    if (options_.progress != nullptr) line.emplace(*options_.progress, order.size(), options_.progress_label);
     std::vector<std::jthread> pool;
     for (unsigned t = 0; t < thread_count; ++t) pool.emplace_back(work, std::ref(*clones[t]));
-    if (options_.progress != nullptr) {
-      ProgressLine line(*options_.progress, order.size(), options_.progress_label);
+    if (line) {
       std::unique_lock lock(mutex);
       while (!finished.wait_for(lock, kProgressInterval, [&] { return stop || done == order.size(); })) {
         lock.unlock();
-        line.update(done);
+        line->update(done);
         lock.lock();
       }
       lock.unlock();
-      line.finish(done);
+      if (options_.progress_end == ProgressEnd::erase) {
+        line->erase();
+      } else {
+        line->finish(done);
+      }
     }
     pool.clear();  // joins
   }

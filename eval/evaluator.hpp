@@ -17,6 +17,7 @@
 
 #include "eval/episode_record.hpp"
 #include "eval/run_config.hpp"
+#include "eval/progress.hpp"
 #include "eval/scenario.hpp"
 #include "policies/policy.hpp"
 
@@ -33,6 +34,9 @@ struct EvaluatorOptions {
   // Where a progress line goes (done/total, rate, time left); null for none.
   std::ostream* progress = nullptr;
   std::string progress_label = "episodes";
+  // What becomes of the line at the end: kept (a record of the run) or erased (for a
+  // caller that prints its own line per run, such as tune's table).
+  ProgressEnd progress_end = ProgressEnd::keep;
 };
 
 class Evaluator {

@@ -52,6 +52,12 @@ void ProgressLine::update(std::uint64_t done) {
   out_.flush();
 }
 
+void ProgressLine::erase() {
+  out_ << '\r' << std::string(width_, ' ') << '\r';
+  width_ = 0;
+  out_.flush();
+}
+
 void ProgressLine::finish(std::uint64_t done) {
   update(done);
   out_ << '\n';

@@ -10,6 +10,9 @@
 
 namespace olfsearch::eval {
 
+// Whether a finished progress line stays on the screen or is blanked.
+enum class ProgressEnd { keep, erase };
+
 class ProgressLine {
  public:
   ProgressLine(std::ostream& out, std::uint64_t total, std::string label);
@@ -18,6 +21,9 @@ class ProgressLine {
   void update(std::uint64_t done);
   // Writes the final line and a newline.
   void finish(std::uint64_t done);
+  // Blanks the line and returns to its start, leaving nothing on the screen: what is
+  // printed next takes its place.
+  void erase();
 
   // The text of the line, e.g. "cone  1200/10000  35.2k/s  ETA 0:00:03".
   static std::string format(const std::string& label, std::uint64_t done, std::uint64_t total, double seconds);

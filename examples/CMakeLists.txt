@@ -3,6 +3,7 @@
 #   cmake --install build --prefix /tmp/olfsearch
 #   cmake -S examples -B build-example -DCMAKE_PREFIX_PATH=/tmp/olfsearch
 #   cmake --build build-example && build-example/casting_example 200
+#   /tmp/olfsearch/bin/olfsearch --plugin build-example/libcasting_plugin.so evaluate --policy casting --start 0,50
 cmake_minimum_required(VERSION 3.25)
 project(olfsearch_casting_example LANGUAGES CXX)
 
@@ -15,4 +16,18 @@ endif()
 find_package(olfsearch 0.1 REQUIRED)
 
 add_executable(casting_example main.cpp casting_policy.cpp)
-target_link_libraries(casting_example PRIVATE olfsearch::eval)
+target_link_libraries(casting_example PRIVATE olfsearch::eval olfsearch::testing)
+
+# The same policy as a plugin of the olfsearch command (policies/plugin.hpp): a module the
+# command loads with --plugin. It links the policies library it builds on (position-
+# independent, so a shared object may hold it).
+add_library(casting_plugin MODULE casting_plugin.cpp casting_policy.cpp)
+target_link_libraries(casting_plugin PRIVATE olfsearch::policies)
+
+# The library's conformance suite (olfsearch::testing) run on the casting policy with
+# GoogleTest, as an outside project's tests would.
+find_package(GTest)
+if(GTest_FOUND)
+  add_executable(casting_conformance_test casting_conformance_test.cpp casting_policy.cpp)
+  target_link_libraries(casting_conformance_test PRIVATE olfsearch::testing GTest::gtest_main)
+endif()

@@ -7,11 +7,11 @@
 #include <vector>
 
 #include "casting_policy.hpp"
-#include "eval/episode.hpp"
 #include "eval/evaluator.hpp"
 #include "eval/report.hpp"
 #include "eval/scenario.hpp"
 #include "policies/registry.hpp"
+#include "testing/conformance.hpp"
 
 namespace {
 
@@ -28,37 +28,15 @@ void check(bool ok, const std::string& what) {
   failures += ok ? 0 : 1;
 }
 
-// The library's conformance contract (tests/policies/conformance_test.cpp), in brief.
+// The library's conformance contract (olfsearch::testing, testing/conformance.hpp), and the
+// casting policy's own parameter checks.
 void conformance(const olfsearch::policies::Registry& registry) {
-  using namespace olfsearch;
   std::cout << "conformance of 'casting':\n";
-  bool legal = true;
-  bool no_error = true;
-  for (const plume::Site start : {plume::Site{0, 8}, plume::Site{3, 8}, plume::Site{-5, 8}}) {
-    const eval::Scenario scenario = lattice(start, 2000);
-    auto policy = registry.create("casting");
-    for (std::uint64_t i = 0; i < 10; ++i) {
-      eval::Trajectory t;
-      const eval::EpisodeRecord r = eval::run_episode(scenario, *policy, 7, i, &t);
-      no_error = no_error && r.status != eval::EpisodeStatus::error;
-      for (std::size_t k = 1; k < t.points.size(); ++k) {
-        const plume::Offset step = t.points[k].position - t.points[k - 1].position;
-        legal = legal && std::abs(step.x) <= 1 && (step.y == 0 || step.y == -1) && step.z == 0;
-      }
-    }
+  for (const olfsearch::conformance::ClauseResult& clause :
+       olfsearch::conformance::check_lattice_conformance(registry, "casting")) {
+    check(clause.passed(), clause.clause);
+    for (const std::string& failure : clause.failures) std::cout << "          " << failure << "\n";
   }
-  check(legal, "makes only lattice moves (never downwind)");
-  check(no_error, "no episode ends in an error");
-
-  const eval::Scenario scenario = lattice({2, 10}, 5000);
-  auto fresh = registry.create("casting");
-  const eval::EpisodeRecord first = eval::run_episode(scenario, *fresh, 11, 5);
-  auto used = registry.create("casting");
-  for (std::uint64_t i = 0; i < 5; ++i) eval::run_episode(scenario, *used, 11, i);
-  auto cloned = used->clone();
-  check(eval::run_episode(scenario, *used, 11, 5) == first && eval::run_episode(scenario, *cloned, 11, 5) == first,
-        "reset() and clone() give a fresh episode: the same seed, the same record");
-
   bool refused_unknown = false;
   bool refused_bounds = false;
   try {
@@ -72,11 +50,6 @@ void conformance(const olfsearch::policies::Registry& registry) {
     refused_bounds = true;
   }
   check(refused_unknown && refused_bounds, "an unknown parameter and a fractional max_rows are refused");
-
-  const auto policy = registry.create("casting");
-  const auto one = eval::evaluate(scenario, *policy, 40, {.seed = 3, .threads = 1});
-  const auto two = eval::evaluate(scenario, *policy, 40, {.seed = 3, .threads = 2});
-  check(one.records == two.records, "the same records whatever the thread count");
 }
 
 }  // namespace

@@ -114,22 +114,30 @@ std::string to_spec(const Policy& policy) {
 }
 
 std::vector<std::string> split_policy_list(std::string_view list) {
+  const std::string syntax =
+      "; a spec is NAME or NAME:k=v,k=v, specs are separated by ';' or ',', e.g. 'cone;pruned:p_c=0.02,p_r=0.5'";
   std::vector<std::string> specs;
-  for (const std::string_view raw : split(list, ',')) {
-    const std::string_view field = trim(raw);
-    if (field.empty()) {
-      throw std::invalid_argument("policy list '" + std::string(list) + "' has an empty entry");
-    }
-    const bool continues = field.find('=') != std::string_view::npos &&
-                           field.find(':') == std::string_view::npos;
-    if (continues) {
-      if (specs.empty()) {
-        throw std::invalid_argument("policy list '" + std::string(list) + "' starts with setting '" +
-                                    std::string(field) + "' that belongs to no policy");
+  for (const std::string_view group : split(list, ';')) {
+    bool first_of_group = true;
+    for (const std::string_view raw : split(group, ',')) {
+      const std::string_view field = trim(raw);
+      if (field.empty()) {
+        throw std::invalid_argument("policy list '" + std::string(list) + "' has an empty entry" + syntax);
       }
-      specs.back().append(",").append(field);
-    } else {
-      specs.emplace_back(field);
+      const bool continues = field.find('=') != std::string_view::npos && field.find(':') == std::string_view::npos;
+      if (!continues) {
+        specs.emplace_back(field);
+      } else if (first_of_group) {
+        throw std::invalid_argument("policy list '" + std::string(list) + "': setting '" + std::string(field) +
+                                    "' belongs to no policy" + syntax);
+      } else if (specs.back().find(':') == std::string::npos) {
+        throw std::invalid_argument("policy list '" + std::string(list) + "': setting '" + std::string(field) +
+                                    "' follows '" + specs.back() + "', which has no ':' (write " + specs.back() +
+                                    ":" + std::string(field) + ")" + syntax);
+      } else {
+        specs.back().append(",").append(field);
+      }
+      first_of_group = false;
     }
   }
   return specs;

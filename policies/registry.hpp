@@ -43,10 +43,14 @@ PolicySpec parse_policy_spec(std::string_view spec);
 // shortest form that reads back exactly.
 std::string to_spec(const Policy& policy);
 
-// Splits a comma-separated list of specs, where a spec's own settings also use commas:
-// a field holding '=' but no ':' continues the previous spec's settings.
-// "cone,pruned:p_c=0.01,x=2,passive" -> {"cone", "pruned:p_c=0.01,x=2", "passive"}.
-// Throws std::invalid_argument for an empty field or a setting with no spec before it.
+// Splits a list of specs. ';' always separates two specs; ',' does too, except that a
+// spec's own settings also use commas: a field holding '=' but no ':' continues the
+// previous spec's settings.
+// "cone,pruned:p_c=0.01,x=2,passive" -> {"cone", "pruned:p_c=0.01,x=2", "passive"};
+// "cone;pruned:p_c=0.01,x=2;passive" -> the same.
+// Throws std::invalid_argument for an empty field, a setting with no spec before it, or a
+// setting after a spec without settings ("pruned,p_c=0.02", where "pruned:p_c=0.02" was
+// meant), with a message that shows the syntax.
 std::vector<std::string> split_policy_list(std::string_view list);
 
 class Registry {

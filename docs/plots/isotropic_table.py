@@ -35,18 +35,24 @@ def compare(binary, dims, lam, policies, out, args):
     subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
 
 
+def results(document):
+    """The list of reports of a `compare --json` document (an object holding "results"
+    since olfsearch writes provenance; a bare list in files written before)."""
+    return document["results"] if isinstance(document, dict) else document
+
+
 def run_setting(binary, out_dir, dims, lam, args):
     path = os.path.join(out_dir, setting_name(dims, lam) + ".json")
     if args.reuse and os.path.isfile(path):
         for policy in args.refresh:
             compare(binary, dims, lam, [policy], path + ".part", args)
             with open(path + ".part") as handle:
-                fresh = json.load(handle)[0]
+                fresh = results(json.load(handle))[0]
             with open(path) as handle:
-                reports = json.load(handle)
-            reports[POLICIES.index(policy)] = fresh
+                document = json.load(handle)
+            results(document)[POLICIES.index(policy)] = fresh
             with open(path + ".part", "w") as handle:
-                json.dump(reports, handle)
+                json.dump(document, handle)
             os.replace(path + ".part", path)
         return path
     compare(binary, dims, lam, POLICIES, path + ".part", args)
@@ -94,7 +100,7 @@ def main():
     os.makedirs(args.out_dir, exist_ok=True)
     for dims, lam in SETTINGS:
         with open(run_setting(args.binary, args.out_dir, dims, lam, args)) as handle:
-            print(table(dims, lam, json.load(handle)) + "\n")
+            print(table(dims, lam, results(json.load(handle))) + "\n")
 
 
 if __name__ == "__main__":

@@ -28,3 +28,15 @@ endif()
 olfsearch_cli_test(cli_test SOURCES cli_test.cpp)
 # `olfsearch tune`: bad input, the report and the trace, an infeasible cap.
 olfsearch_cli_test(cli_tune_test SOURCES tune_test.cpp)
+# --version, --config, suggestions, limits, --threads 0 under taskset, JSON provenance.
+olfsearch_cli_test(cli_conventions_test SOURCES conventions_test.cpp)
+# `olfsearch --plugin`: the casting policy of examples/, built here as a plugin module.
+add_library(olfsearch_casting_plugin MODULE ${PROJECT_SOURCE_DIR}/examples/casting_plugin.cpp
+                                            ${PROJECT_SOURCE_DIR}/examples/casting_policy.cpp)
+target_link_libraries(olfsearch_casting_plugin PRIVATE olfsearch::policies)
+# A module that is not a plugin (no entry point), to see it refused.
+add_library(olfsearch_not_a_plugin MODULE not_a_plugin.cpp)
+olfsearch_cli_test(cli_plugin_test SOURCES plugin_test.cpp)
+target_compile_definitions(cli_plugin_test PRIVATE OLFSEARCH_CASTING_PLUGIN="$<TARGET_FILE:olfsearch_casting_plugin>"
+                                                   OLFSEARCH_NOT_A_PLUGIN="$<TARGET_FILE:olfsearch_not_a_plugin>")
+add_dependencies(cli_plugin_test olfsearch_casting_plugin olfsearch_not_a_plugin)

@@ -64,8 +64,8 @@ TEST(CommandLine, RefusesAStartAtOrUpwindOfTheSource) {
 }
 
 TEST(CommandLine, RefusesMalformedNumbers) {
-  expect_refused("evaluate --policy cone --start 1,x", "--start expects two whole numbers");
-  expect_refused("evaluate --policy cone --start 1", "--start expects two whole numbers");
+  expect_refused("evaluate --policy cone --start 1,x", "--start: expects two whole numbers");
+  expect_refused("evaluate --policy cone --start 1", "--start: expects two whole numbers");
   expect_refused("evaluate --policy cone --start 0,50 --episodes abc", "--episodes");
   expect_refused("evaluate --policy cone --start 0,50 --episodes -3", "--episodes");
   expect_refused("evaluate --policy cone --start 0,50 --seed 1e3", "--seed");
@@ -75,8 +75,8 @@ TEST(CommandLine, RefusesMalformedNumbers) {
 }
 
 TEST(CommandLine, RefusesZeroEpisodesAnUnknownLikelihoodAndUnwritableFiles) {
-  expect_refused("evaluate --policy cone --start 0,50 --episodes 0", "--episodes must be at least 1");
-  expect_refused("evaluate --policy cone --start 0,50 --likelihood poisson", "unknown likelihood 'poisson'");
+  expect_refused("evaluate --policy cone --start 0,50 --episodes 0", "--episodes: must be at least 1");
+  expect_refused("evaluate --policy cone --start 0,50 --likelihood poisson", "--likelihood: poisson not in {gauss,exact}");
   expect_refused("evaluate --policy cone --start 0,50 --json /nonexistent-dir/report.json", "cannot write");
   expect_refused("compare --policies cone --start 0,50 --csv /nonexistent-dir/r.csv", "cannot write");
   expect_refused("evaluate --start 0,50", "--policy");
@@ -91,7 +91,10 @@ TEST(CommandLine, EvaluateWritesAJsonReportWithEveryKeyAndOneCsvRowPerEpisode) {
                        json + " --csv " + csv, dir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("miss rate [95% CI]"));
-  const nlohmann::json j = nlohmann::json::parse(slurp(json));
+  const nlohmann::json document = nlohmann::json::parse(slurp(json));
+  EXPECT_EQ(document["command"], "evaluate");
+  ASSERT_EQ(document["results"].size(), 1U) << "one policy, one result";
+  const nlohmann::json& j = document["results"][0];
   for (const char* key : {"policy", "params", "start", "episodes", "seed", "max_steps", "found", "miss_rate",
                           "miss_rate_ci95", "search_time", "pdf", "wall_seconds", "episodes_per_second"}) {
     EXPECT_TRUE(j.contains(key)) << key;
@@ -115,7 +118,7 @@ TEST(CommandLine, CompareWritesOneObjectPerPolicyAndATable) {
   const Result r = run("compare --policies passive,cone,pruned:p_c=0.02,max-likelihood --start 0,12 --episodes 20 --json " + json, dir);
   ASSERT_EQ(r.status, 0) << r.err;
   for (const char* name : {"passive", "cone", "pruned:p_c=0.02", "max-likelihood"}) EXPECT_THAT(r.out, HasSubstr(name));
-  const nlohmann::json list = nlohmann::json::parse(slurp(json));
+  const nlohmann::json list = nlohmann::json::parse(slurp(json))["results"];
   ASSERT_TRUE(list.is_array());
   ASSERT_EQ(list.size(), 4U);
   EXPECT_EQ(list[2]["policy"], "pruned");

@@ -16,7 +16,10 @@ const std::string kBinary = OLFSEARCH_BINARY;
 const std::string kMpiexec = OLFSEARCH_MPIEXEC;
 
 // What depends on how a run was spread (its cost and its layout), removed at every depth.
+// A JSON document's provenance (cli/provenance.hpp) names the command line and the time,
+// which differ from run to run by design: the results are compared.
 nlohmann::json without_cost(nlohmann::json report) {
+  if (report.is_object() && report.contains("results")) return without_cost(report["results"]);
   if (report.is_array()) {
     for (auto& r : report) r = without_cost(r);
   } else if (report.is_object()) {
@@ -83,7 +86,7 @@ TEST(DistributedRun, TwoRanksGiveTheRecordsAndStatisticsOfOneProcess) {
   // Only rank 0 speaks: one description line, one table.
   EXPECT_EQ(count_lines(two.out), count_lines(one.out)) << two.out;
   EXPECT_EQ(two.out.substr(0, two.out.find('\n')), one.out.substr(0, one.out.find('\n')));
-  const auto json = nlohmann::json::parse(read_file(dir / "two.json"));
+  const auto json = nlohmann::json::parse(read_file(dir / "two.json"))["results"][0];
   EXPECT_EQ(json["threads"], 2);
 }
 
@@ -111,7 +114,7 @@ TEST(DistributedRun, ATuneOverTwoRanksFollowsTheTraceOfOneProcess) {
   const Result two = run(mpirun(2, run_args + outputs(dir, "two")), dir);
   ASSERT_EQ(two.status, 0) << two.err;
   expect_same_results(dir, "one", "two");
-  EXPECT_EQ(nlohmann::json::parse(read_file(dir / "two.json"))["trace"].size(), 5U);
+  EXPECT_EQ(nlohmann::json::parse(read_file(dir / "two.json"))["results"][0]["trace"].size(), 5U);
 }
 
 TEST(DistributedRun, AScalingStudyOverTwoRanksMatchesOneProcess) {

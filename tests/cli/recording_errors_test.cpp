@@ -121,9 +121,9 @@ TEST(ResultsStoreCommands, ReportRecomputesTheStatisticsOfTheRecordedRuns) {
                             dir);
   ASSERT_EQ(report.status, 0) << report.err;
   EXPECT_NE(report.out.find("pruned:p_c=0.05"), std::string::npos) << report.out;
-  const auto recomputed = nlohmann::json::parse(read_file(dir / "r.json"));
-  auto original = nlohmann::json::parse(read_file(dir / "b.json"));
-  original.insert(original.begin(), nlohmann::json::parse(read_file(dir / "a.json")));
+  const auto recomputed = nlohmann::json::parse(read_file(dir / "r.json"))["results"];
+  auto original = nlohmann::json::parse(read_file(dir / "b.json"))["results"];
+  original.insert(original.begin(), nlohmann::json::parse(read_file(dir / "a.json"))["results"][0]);
   ASSERT_EQ(recomputed.size(), 3U);
   for (std::size_t k = 0; k < 3; ++k) {
     nlohmann::json stored = recomputed[k];

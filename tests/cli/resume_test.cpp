@@ -23,7 +23,10 @@ namespace {
 const std::string kBinary = OLFSEARCH_BINARY;
 
 // A report without what depends on how it ran (time, threads, ranks).
+// The results of a JSON document (cli/provenance.hpp): its provenance names the command
+// line and the time, which differ from run to run by design.
 nlohmann::json without_cost(nlohmann::json report) {
+  if (report.is_object() && report.contains("results")) return without_cost(report["results"]);
   if (report.is_array()) {
     for (auto& r : report) r = without_cost(r);
     return report;

@@ -25,7 +25,10 @@ TEST(ScalingCommand, WritesAListOfEvaluationsWithTheFitAndThePlotsTable) {
                        dir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("fit of the median"));
-  const nlohmann::json json = nlohmann::json::parse(read_file(dir / "s.json"));
+  const nlohmann::json document = nlohmann::json::parse(read_file(dir / "s.json"));
+  EXPECT_EQ(document["command"], "scaling");
+  ASSERT_EQ(document["results"].size(), 1u) << "one study";
+  const nlohmann::json& json = document["results"][0];
   EXPECT_EQ(json["policy"], "cone");
   ASSERT_EQ(json["runs"].size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {

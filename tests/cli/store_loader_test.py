@@ -44,7 +44,7 @@ class StoreLoaderTest(unittest.TestCase):
 
     def test_statistics_agree_with_olfsearch(self):
         with open(self.report) as handle:
-            reports = json.load(handle)
+            reports = json.load(handle)["results"]
         for run, report in zip(store.runs(self.db), reports):
             s = store.summary(self.db, run)
             t = report["search_time"]
@@ -60,7 +60,7 @@ class StoreLoaderTest(unittest.TestCase):
 
     def test_figure_tables_come_from_the_records(self):
         with open(self.report) as handle:
-            reports = json.load(handle)
+            reports = json.load(handle)["results"]
         source = store.StoreSource(self.db)
         bins = source.table("fig4_histograms", {"policy": "str", "bin_lo": "float",
                                                 "bin_hi": "float", "density": "float"})

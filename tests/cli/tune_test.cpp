@@ -48,7 +48,7 @@ TEST(TuneCommand, RefusesBadRangesAlgorithmsAndObjectives) {
   expect_refused(base + "--param p_c=0:0.1 --param p_c=0:0.2", "two ranges");
   expect_refused(base + "--param p_c=0:0.1 --algorithm stogo", "unknown algorithm 'stogo'");
   expect_refused(base + "--param p_c=0:0.1 --objective max", "unknown objective 'max'");
-  expect_refused(base + "--param p_c=0:0.1 --max-miss 1.5", "--max-miss must lie in [0, 1]");
+  expect_refused(base + "--param p_c=0:0.1 --max-miss 1.5", "--max-miss: must lie in [0, 1]");
   expect_refused(base + "--param p_c=0:0.1 --cap-on upper", "unknown miss-rate cap basis");
   expect_refused(base + "--param p_c=0:0.1 --max-evals 0", "--max-evals");
   expect_refused("--policy infotaxis --start 0,20 --param horizon=1:3", "takes whole numbers");
@@ -66,7 +66,7 @@ TEST(TuneCommand, PrintsEveryEvaluationAndWritesTheReportAndTheTrace) {
   EXPECT_THAT(r.out, HasSubstr("best (evaluation "));
   EXPECT_THAT(r.out, HasSubstr("in search"));
   EXPECT_THAT(r.out, HasSubstr("fresh"));
-  const nlohmann::json j = nlohmann::json::parse(read_file(dir / "t.json"));
+  const nlohmann::json j = nlohmann::json::parse(read_file(dir / "t.json"))["results"].at(0);
   for (const char* key : {"policy", "parameters", "algorithm", "nlopt_algorithm", "objective", "max_miss", "constraint",
                           "episodes", "seed", "fresh_seed", "fresh_episodes", "ended", "stop_reason", "nlopt_result",
                           "feasible", "best", "trace", "runs", "in_search_report", "fresh_report"}) {
@@ -99,7 +99,7 @@ TEST(TuneCommand, ReportsAnInfeasibleCapWithStatusZero) {
                         dir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("INFEASIBLE"));
-  const nlohmann::json j = nlohmann::json::parse(read_file(dir / "t.json"));
+  const nlohmann::json j = nlohmann::json::parse(read_file(dir / "t.json"))["results"].at(0);
   EXPECT_FALSE(j["feasible"].get<bool>());
   for (const nlohmann::json& p : j["trace"]) EXPECT_FALSE(p["feasible"].get<bool>());
 }

@@ -18,3 +18,4 @@ foreach(unit statistics episode evaluator scenario records_csv report)
 endforeach()
 # The paper's comparison of passive and cone from (0, 50) and (10, 50), 1000 episodes each.
 olfsearch_test(eval_policy_comparison_test SOURCES policy_comparison_test.cpp DEPENDS olfsearch::eval olfsearch_test_support)
+olfsearch_test(eval_progress_test SOURCES progress_test.cpp DEPENDS olfsearch::eval)

@@ -16,7 +16,8 @@ endfunction()
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 run_step("installing olfsearch" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
-foreach(file bin/olfsearch include/olfsearch/policies/policy.hpp lib/cmake/olfsearch/olfsearchConfig.cmake
+foreach(file bin/olfsearch include/olfsearch/policies/policy.hpp include/olfsearch/policies/plugin.hpp
+             include/olfsearch/testing/conformance.hpp lib/cmake/olfsearch/olfsearchConfig.cmake
              share/olfsearch/plots/olfsearch_plots.py)
   if(NOT EXISTS ${prefix}/${file})
     message(FATAL_ERROR "the installed tree lacks ${file}")
@@ -35,4 +36,20 @@ foreach(expected "ok    makes only lattice moves" "casting:gain=3")
     message(FATAL_ERROR "casting_example did not print '${expected}':\n${step_output}")
   endif()
 endforeach()
+# The same policy as a plugin of the installed command: listed, then evaluated.
+if(NOT EXISTS ${WORK_DIR}/build/libcasting_plugin.so)
+  message(FATAL_ERROR "examples/ built no libcasting_plugin.so")
+endif()
+run_step("olfsearch --plugin ... evaluate" ${prefix}/bin/olfsearch --plugin ${WORK_DIR}/build/libcasting_plugin.so
+         evaluate --policy casting:gain=3 --start 0,20 --episodes ${EPISODES} --threads 2)
+string(FIND "${step_output}" "casting:gain=3 on lattice" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "the installed olfsearch did not evaluate the plugin's policy:\n${step_output}")
+endif()
+# The conformance suite (olfsearch::testing) from the outside project's GoogleTest.
+if(EXISTS ${WORK_DIR}/build/casting_conformance_test)
+  run_step("casting_conformance_test" ${WORK_DIR}/build/casting_conformance_test)
+else()
+  message(WARNING "GoogleTest not found by examples/: casting_conformance_test not built")
+endif()
 file(REMOVE_RECURSE ${WORK_DIR})

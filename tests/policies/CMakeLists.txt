@@ -9,4 +9,4 @@ foreach(unit posterior_moves greedy mean_distance voting most_likely thompson ra
   olfsearch_test(policies_${unit}_test SOURCES ${unit}_test.cpp DEPENDS olfsearch::policies olfsearch_test_support)
 endforeach()
 # The contract of every registered policy, run through the episode loop of eval/.
-olfsearch_test(policies_conformance_test SOURCES conformance_test.cpp DEPENDS olfsearch::eval)
+olfsearch_test(policies_conformance_test SOURCES conformance_test.cpp DEPENDS olfsearch::testing)

@@ -23,6 +23,7 @@
 #include "eval/scenario.hpp"
 #include "plume/isotropic_world.hpp"
 #include "policies/registry.hpp"
+#include "testing/gtest.hpp"
 
 namespace olfsearch::policies {
 namespace {
@@ -93,57 +94,26 @@ TEST_P(PolicyConformance, RefusesExactlyTheWorldsItDeclares) {
   check(isotropic(2, 1.0, 0, 100), runs_on_isotropic());
 }
 
+// The contract's lattice clauses, as an outside project runs them (olfsearch::testing).
 TEST_P(PolicyConformance, MakesOnlyLegalLatticeMovesAndNeverFails) {
   SKIP_UNLESS(runs_on_lattice(), "lattice");
-  for (const plume::Site start : {plume::Site{0, 8}, plume::Site{3, 8}, plume::Site{-5, 8}}) {
-    const eval::Scenario scenario = lattice(start, 2000);
-    auto policy = make();
-    for (std::uint64_t i = 0; i < 10; ++i) {
-      eval::Trajectory t;
-      const eval::EpisodeRecord r = eval::run_episode(scenario, *policy, 7, i, &t);
-      ASSERT_NE(r.status, eval::EpisodeStatus::error) << r.error;
-      ASSERT_EQ(static_cast<long>(t.points.size()), r.steps + 1);
-      for (std::size_t k = 1; k < t.points.size(); ++k) {
-        const plume::Offset step = t.points[k].position - t.points[k - 1].position;
-        EXPECT_TRUE(std::abs(step.x) <= 1 && (step.y == 0 || step.y == -1) && step.z == 0)
-            << "step " << plume::to_string(step) << " at " << k << " from " << plume::to_string(start);
-      }
-    }
-  }
+  EXPECT_TRUE(conformance::holds(conformance::check_legal_lattice_moves(builtin_registry(), GetParam())));
 }
 
 TEST_P(PolicyConformance, ResetRestoresAFreshEpisode) {
   SKIP_UNLESS(runs_on_lattice(), "lattice");
-  const eval::Scenario scenario = lattice({2, 10}, 5000);
-  auto fresh = make();
-  eval::Trajectory expected;
-  const eval::EpisodeRecord first = eval::run_episode(scenario, *fresh, 11, 5, &expected);
-
-  // The same episode after the policy has lived through five others.
-  auto used = make();
-  for (std::uint64_t i = 0; i < 5; ++i) eval::run_episode(scenario, *used, 11, i);
-  eval::Trajectory again;
-  EXPECT_EQ(eval::run_episode(scenario, *used, 11, 5, &again), first);
-  expect_same(again, expected);
-
-  // And a clone taken after use behaves as a fresh policy too.
-  auto cloned = used->clone();
-  eval::Trajectory from_clone;
-  EXPECT_EQ(eval::run_episode(scenario, *cloned, 11, 5, &from_clone), first);
-  expect_same(from_clone, expected);
+  EXPECT_TRUE(conformance::holds(conformance::check_reset_gives_a_fresh_episode(builtin_registry(), GetParam())));
 }
 
 TEST_P(PolicyConformance, TheSameSeedGivesTheSameTrajectory) {
   SKIP_UNLESS(runs_on_lattice(), "lattice");
-  const eval::Scenario scenario = lattice({-3, 12}, 5000);
-  for (std::uint64_t i = 0; i < 3; ++i) {
-    eval::Trajectory a;
-    eval::Trajectory b;
-    const auto ra = eval::run_episode(scenario, *make(), 2024, i, &a);
-    const auto rb = eval::run_episode(scenario, *make(), 2024, i, &b);
-    EXPECT_EQ(ra, rb);
-    expect_same(a, b);
-  }
+  EXPECT_TRUE(conformance::holds(conformance::check_same_seed_same_trajectory(builtin_registry(), GetParam())));
+}
+
+TEST_P(PolicyConformance, GivesTheSameRecordsWhateverTheThreadCount) {
+  SKIP_UNLESS(runs_on_lattice(), "lattice");
+  EXPECT_TRUE(
+      conformance::holds(conformance::check_same_records_whatever_the_threads(builtin_registry(), GetParam())));
 }
 
 // The largest miss rate each policy that may miss is allowed from (0, 3), and why.

@@ -117,5 +117,23 @@ TEST(PolicyList, SplitsSpecsWhoseSettingsAlsoUseCommas) {
   EXPECT_THROW(split_policy_list(""), std::invalid_argument);
 }
 
+TEST(PolicyList, SemicolonsSeparateSpecsWhateverTheirSettings) {
+  EXPECT_THAT(split_policy_list("cone;pruned:p_c=0.01,x=2;passive"),
+              ElementsAre("cone", "pruned:p_c=0.01,x=2", "passive"));
+  EXPECT_THAT(split_policy_list("pruned:p_c=0.01; cone"), ElementsAre("pruned:p_c=0.01", "cone"));
+  EXPECT_THROW(split_policy_list("cone;;passive"), std::invalid_argument);
+  EXPECT_THROW(split_policy_list("cone;p_c=0.1"), std::invalid_argument) << "a ';' ends the spec before it";
+}
+
+TEST(PolicyList, ASettingAfterASpecWithoutAColonIsExplainedWithTheSpellingMeant) {
+  try {
+    split_policy_list("pruned,p_c=0.02");
+    FAIL() << "the list was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("write pruned:p_c=0.02"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("NAME:k=v,k=v"));
+  }
+}
+
 }  // namespace
 }  // namespace olfsearch::policies
