@@ -22,7 +22,9 @@ target_compile_definitions(olfsearch PRIVATE OLFSEARCH_SOURCE_DIR="${PROJECT_SOU
 
 # The git commit of this build, for --version and the JSON outputs' provenance: read when
 # CMake configures (rerun cmake after a commit to refresh it), "unknown" outside a git
-# checkout. Only provenance.cpp sees it, so a new commit recompiles one file.
+# checkout. Only provenance.cpp is compiled with it (a new commit changes the target's
+# flag file, so make recompiles the others too, but with their command lines unchanged
+# ccache serves them).
 set(OLFSEARCH_COMMIT "unknown")
 find_package(Git QUIET)
 if(Git_FOUND)

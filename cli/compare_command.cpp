@@ -72,7 +72,7 @@ void add_compare_command(CLI::App& app, const CommandContext& context) {
   command
       ->add_option("--policies", options->policies,
                    "Policy specs NAME or NAME:k=v,k=v, separated by ';' or ',' (a k=v after ',' belongs to the "
-                   "spec before it), or --policies repeated; e.g. 'passive;cone;pruned:p_c=0.02,p_r=0.5'")
+                   "spec before it), or --policies repeated; e.g. 'passive;cone;infotaxis:horizon=2,strand_price=1'")
       ->required()
       ->allow_extra_args(false);
   add_scenario_options(*command, options->scenario);

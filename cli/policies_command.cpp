@@ -30,7 +30,7 @@ void list_policies(const policies::Registry& registry, std::ostream& out) {
     out << "\n";
   }
   out << "Set parameters with --policy NAME:k=v,k=v (e.g. pruned:p_c=0.02); list specs for compare with ';' "
-         "(e.g. --policies 'cone;pruned:p_c=0.02,p_r=0.5').\n";
+         "(e.g. --policies 'cone;infotaxis:horizon=2,strand_price=1').\n";
 }
 
 }  // namespace

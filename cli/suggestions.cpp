@@ -31,6 +31,13 @@ std::optional<std::string> closest_name(std::string_view word, const std::vector
     if (c.size() > word.size() && c.compare(0, word.size(), word) == 0) extended.push_back(c);
   }
   if (extended.size() == 1) return extended.front();
+  // A word that differs from a name by its ending only ("--policy" for "--policies").
+  std::vector<std::string> stems;
+  for (const std::string& c : candidates) {
+    const auto common = std::mismatch(word.begin(), word.end(), c.begin(), c.end()).first - word.begin();
+    if (common >= 4 && static_cast<std::size_t>(common) + 1 >= word.size()) stems.push_back(c);
+  }
+  if (stems.size() == 1) return stems.front();
   const std::size_t within = std::clamp<std::size_t>(word.size() / 3, 1, 3);
   std::optional<std::string> best;
   std::size_t best_distance = within + 1;

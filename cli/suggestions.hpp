@@ -17,9 +17,10 @@ namespace olfsearch::cli {
 // of neighbours that turn `a` into `b`.
 std::size_t edit_distance(std::string_view a, std::string_view b);
 
-// The candidate `word` is most likely a slip for: the only one it is a prefix of, or the
-// nearest by edit_distance within a third of its length (at least 1, at most 3); none
-// when nothing is that close.
+// The candidate `word` is most likely a slip for: the only one it is a prefix of, else the
+// only one it shares all but its last character with (at least 4), else the nearest by
+// edit_distance within a third of its length (at least 1, at most 3); none when nothing
+// is that close.
 std::optional<std::string> closest_name(std::string_view word, const std::vector<std::string>& candidates);
 
 // The one line (without "olfsearch: ") for `error`, thrown while `app` parsed.

@@ -115,7 +115,7 @@ std::string to_spec(const Policy& policy) {
 
 std::vector<std::string> split_policy_list(std::string_view list) {
   const std::string syntax =
-      "; a spec is NAME or NAME:k=v,k=v, specs are separated by ';' or ',', e.g. 'cone;pruned:p_c=0.02,p_r=0.5'";
+      "; a spec is NAME or NAME:k=v,k=v, specs are separated by ';' or ',', e.g. 'cone;infotaxis:horizon=2,strand_price=1'";
   std::vector<std::string> specs;
   for (const std::string_view group : split(list, ';')) {
     bool first_of_group = true;

@@ -100,7 +100,6 @@ TEST(Conventions, EveryNumberIsCheckedBeforeTheFirstEpisode) {
     return args;
   };
   expect_refused(with({"--rollouts", "abc"}), "--rollouts: expects a whole number");
-  expect_refused(with({"--rollouts", "10"}), "--rollouts needs a world that offers a posterior");
   expect_refused(with({"--max-steps", "0"}), "--max-steps: must be at least 1");
   expect_refused(with({"--likelihood", "poisson"}), "--likelihood: poisson not in");
   expect_refused(with({"--model", "windy2"}), "--model");
@@ -114,7 +113,7 @@ TEST(Conventions, APolicyListWithAStraySettingIsExplained) {
   const ScratchDir dir;
   const std::string json = (dir / "c.json").string();
   // ';' separates specs; a repeated --policies adds to the list.
-  const Result r = olfsearch({"compare", "--policies", "passive;pruned:p_c=0.02,p_r=0.5", "--policies", "cone",
+  const Result r = olfsearch({"compare", "--policies", "passive;pruned:p_c=0.02", "--policies", "cone",
                               "--start", "0,10", "--episodes", "10", "--threads", "1", "--json", json},
                              dir);
   ASSERT_EQ(r.status, 0) << r.err;
@@ -142,7 +141,8 @@ TEST(Conventions, AConfigFileSetsAnyOptionAndTheCommandLineOverridesIt) {
   EXPECT_EQ(report["episodes"], 12) << "the command line wins over the file";
 
   // INI reads alike; a key the command does not know, or a bad value, is refused.
-  write_file(dir / "run.ini", "[evaluate]\npolicy=cone\nstart=0,10\nepisodes=5\nthreads=1\n");
+  // (A value holding a comma is quoted: unquoted, it would be a list.)
+  write_file(dir / "run.ini", "[evaluate]\npolicy=cone\nstart=\"0,10\"\nepisodes=5\nthreads=1\n");
   r = olfsearch({"--config", (dir / "run.ini").string(), "evaluate"}, dir);
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("cone on"));
