@@ -30,9 +30,8 @@ Result olfsearch(std::vector<std::string> args, const ScratchDir& dir) {
   return run(args, dir);
 }
 
-// Exit status 2, one line on stderr naming the problem, nothing on stdout.
-void expect_refused(const std::vector<std::string>& args, const std::string& reason) {
-  const ScratchDir dir;
+// Exit status 2, one line on stderr naming the problem, nothing on stdout; run in `dir`.
+void expect_refused_in(const ScratchDir& dir, const std::vector<std::string>& args, const std::string& reason) {
   const Result r = olfsearch(args, dir);
   std::string shown;
   for (const std::string& a : args) shown += a + " ";
@@ -41,6 +40,12 @@ void expect_refused(const std::vector<std::string>& args, const std::string& rea
   EXPECT_THAT(r.err, HasSubstr(reason)) << shown;
   EXPECT_EQ(count_lines(r.err), 1) << shown << "\n" << r.err;
   EXPECT_EQ(r.out, "") << shown;
+}
+
+// The same in a scratch folder of its own.
+void expect_refused(const std::vector<std::string>& args, const std::string& reason) {
+  const ScratchDir dir;
+  expect_refused_in(dir, args, reason);
 }
 
 TEST(Conventions, VersionNamesTheVersionAndTheCommit) {
@@ -147,10 +152,10 @@ TEST(Conventions, AConfigFileSetsAnyOptionAndTheCommandLineOverridesIt) {
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("cone on"));
   write_file(dir / "typo.toml", "[evaluate]\npolicy = \"cone\"\nstart = \"0,10\"\nepisods = 5\n");
-  expect_refused({"--config", (dir / "typo.toml").string(), "evaluate"}, "episods");
+  expect_refused_in(dir, {"--config", (dir / "typo.toml").string(), "evaluate"}, "episods");
   write_file(dir / "bad.toml", "[evaluate]\npolicy = \"cone\"\nstart = \"0,10\"\nepisodes = \"many\"\n");
-  expect_refused({"--config", (dir / "bad.toml").string(), "evaluate"}, "--episodes");
-  expect_refused({"--config", (dir / "absent.toml").string(), "evaluate"}, "absent.toml");
+  expect_refused_in(dir, {"--config", (dir / "bad.toml").string(), "evaluate"}, "--episodes");
+  expect_refused_in(dir, {"--config", (dir / "absent.toml").string(), "evaluate"}, "absent.toml");
 }
 
 TEST(Conventions, EveryJsonOutputCarriesItsProvenanceAndAListOfResults) {
