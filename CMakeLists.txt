@@ -15,6 +15,15 @@ option(OLFSEARCH_BUILD_BENCHMARKS "Build the Google Benchmark kernels" ON)
 option(OLFSEARCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OLFSEARCH_BUILD_PYTHON "Build the Python module when pybind11 is found" ON)
 option(OLFSEARCH_NATIVE "Tune for the building machine (-march=native)" OFF)
+# CMake's own switch: the olfsearch libraries as shared objects (libolfsearch_*.so) instead
+# of static archives. Either way they are position-independent, so a policy plugin
+# (policies/plugin.hpp) may link them.
+option(BUILD_SHARED_LIBS "Build the olfsearch libraries as shared libraries" OFF)
+if(BUILD_SHARED_LIBS)
+  # The installed command and libraries find each other from PREFIX/bin and PREFIX/lib.
+  include(GNUInstallDirs)
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
 
 include(cmake/olfsearch_dependencies.cmake)
 include(cmake/olfsearch_module.cmake)
@@ -29,11 +38,13 @@ if(OLFSEARCH_SANITIZE)
 endif()
 
 # Modules, in the one direction their dependencies flow:
-# plume <- inference <- policies <- eval <- stats <- run <- {tune, reproduce} <- cli.
+# plume <- inference <- policies <- eval <- stats <- run <- {tune, reproduce, solve} <- cli
+# (testing: the policy conformance checks, on eval).
 add_subdirectory(plume)
 add_subdirectory(inference)
 add_subdirectory(policies)
 add_subdirectory(eval)
+add_subdirectory(testing)
 add_subdirectory(stats)
 add_subdirectory(run)
 add_subdirectory(tune)

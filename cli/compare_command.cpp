@@ -11,6 +11,7 @@
 #include "stats/records_csv.hpp"
 #include "stats/report.hpp"
 #include "policies/alpha_vector_policy.hpp"
+#include "cli/provenance.hpp"
 #include "policies/registry.hpp"
 
 namespace olfsearch::cli {
@@ -18,30 +19,34 @@ namespace olfsearch::cli {
 namespace {
 
 struct CompareOptions {
-  std::string policies;
+  std::vector<std::string> policies;  // each a list (policies::split_policy_list)
   ScenarioOptions scenario;
   BatchOptions batch;
   std::string solution;  // a solved POMDP for the perseus and qmdp policies; empty: none
 };
 
-void run_compare(const CompareOptions& o) {
+void run_compare(const CompareOptions& o, const CommandContext& context) {
   const eval::Scenario scenario = o.scenario.scenario();
-  policies::Registry registry = policies::builtin_registry();
+  policies::Registry registry = context.registry;
   if (!o.solution.empty()) {
     policies::add_solution_policies(registry, std::make_shared<const policies::AlphaVectorSolution>(
                                                   policies::read_solution_for(o.solution, scenario.config.dump())));
   }
   // Every spec is checked before the first episode runs.
   std::vector<std::unique_ptr<policies::Policy>> contenders;
-  for (const std::string& spec : policies::split_policy_list(o.policies)) {
-    const std::string name = policies::parse_policy_spec(spec).name;
-    if (o.solution.empty() && (name == policies::kPerseusPolicyName || name == policies::kQmdpPolicyName)) {
-      throw UsageError("policy '" + name + "' acts by a solved POMDP: pass --solution FILE (made by olfsearch solve)");
+  for (const std::string& list : o.policies) {
+    for (const std::string& spec : policies::split_policy_list(list)) {
+      const std::string name = policies::parse_policy_spec(spec).name;
+      if (o.solution.empty() && (name == policies::kPerseusPolicyName || name == policies::kQmdpPolicyName)) {
+        throw UsageError("policy '" + name + "' acts by a solved POMDP: pass --solution FILE (made by olfsearch solve)");
+      }
+      contenders.push_back(registry.create(spec));
     }
-    contenders.push_back(registry.create(spec));
   }
+  const unsigned threads = o.batch.evaluator_options("").threads;
+  for (const auto& policy : contenders) o.scenario.check_posterior_memory(*policy, threads);
   const std::uint64_t episodes = o.batch.episode_count();
-  o.batch.evaluator_options("");  // validates seed and threads
+  o.batch.rollout_count(scenario);  // refuses --rollouts for a world without a posterior now, not after the run
   refuse_shared_paths(o.batch);
   const auto json = open_output(o.batch.json, "--json");
   const auto csv = open_output(o.batch.csv, "--csv");
@@ -60,7 +65,7 @@ void run_compare(const CompareOptions& o) {
   }
   stats::print_table(std::cout, reports);
   if (json) {
-    *json << stats::to_json(std::span<const stats::Report>(reports)).dump(2) << "\n";
+    *json << json_document(context, "compare", stats::to_json(std::span<const stats::Report>(reports))).dump(2) << "\n";
     close_output(*json, o.batch.json);
   }
   if (csv) {
@@ -75,11 +80,15 @@ void run_compare(const CompareOptions& o) {
 
 }  // namespace
 
-void add_compare_command(CLI::App& app) {
+void add_compare_command(CLI::App& app, const CommandContext& context) {
   auto options = std::make_shared<CompareOptions>();
   CLI::App* command = app.add_subcommand("compare", "Compare several policies on the same episodes");
-  command->add_option("--policies", options->policies, "Comma-separated policy specs, e.g. passive,cone,pruned:p_c=0.02")
-      ->required();
+  command
+      ->add_option("--policies", options->policies,
+                   "Policy specs NAME or NAME:k=v,k=v, separated by ';' or ',' (a k=v after ',' belongs to the "
+                   "spec before it), or --policies repeated; e.g. 'passive;cone;infotaxis:horizon=2,strand_price=1'")
+      ->required()
+      ->allow_extra_args(false);
   add_scenario_options(*command, options->scenario);
   command->add_option("--solution", options->solution,
                       "Solution file of olfsearch solve, for the policies perseus and qmdp (refused if made for "
@@ -87,7 +96,7 @@ void add_compare_command(CLI::App& app) {
   add_batch_options(*command, options->batch);
   add_rollout_options(*command, options->batch);
   add_recording_options(*command, options->batch);
-  command->callback([options] { run_compare(*options); });
+  command->callback([options, &context] { run_compare(*options, context); });
 }
 
 }  // namespace olfsearch::cli

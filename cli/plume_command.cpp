@@ -284,7 +284,7 @@ void run_plume(const PlumeOptions& o, std::ostream& out) {
 
 }  // namespace
 
-void add_plume_command(CLI::App& app) {
+void add_plume_command(CLI::App& app, const CommandContext& /*context*/) {
   auto options = std::make_shared<PlumeOptions>();
   CLI::App* cmd = app.add_subcommand(
       "plume",

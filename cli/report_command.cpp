@@ -15,6 +15,7 @@
 #include "stats/records_csv.hpp"
 #include "stats/report.hpp"
 #include "run/results_store.hpp"
+#include "cli/provenance.hpp"
 
 namespace olfsearch::cli {
 
@@ -64,7 +65,7 @@ void list_experiments(const run::ResultsStore& store, std::ostream& out) {
 }
 
 void compare_experiments(const run::ResultsStore& store, const std::vector<std::int64_t>& ids,
-                         const ReportOptions& o, std::ostream& out) {
+                         const ReportOptions& o, const CommandContext& context, std::ostream& out) {
   const auto json = open_output(o.json, "--json");
   const auto csv = open_output(o.csv, "--csv");
   std::vector<stats::Report> reports;
@@ -96,7 +97,7 @@ void compare_experiments(const run::ResultsStore& store, const std::vector<std::
   if (json) {
     nlohmann::json list = stats::to_json(std::span<const stats::Report>(reports));
     for (std::size_t k = 0; k < reports.size(); ++k) list[k]["experiment"] = experiment_of[k];
-    *json << list.dump(2) << "\n";
+    *json << json_document(context, "report", std::move(list)).dump(2) << "\n";
     close_output(*json, o.json);
   }
   if (csv) {
@@ -113,7 +114,7 @@ void compare_experiments(const run::ResultsStore& store, const std::vector<std::
   }
 }
 
-void run_report(const ReportOptions& o) {
+void run_report(const ReportOptions& o, const CommandContext& context) {
   if (o.experiments.empty() && (!o.json.empty() || !o.csv.empty())) {
     throw UsageError("--json and --csv export chosen experiments: add --experiments ID,ID,...");
   }
@@ -132,7 +133,7 @@ void run_report(const ReportOptions& o) {
     if (ids.empty()) {
       list_experiments(*store, std::cout);
     } else {
-      compare_experiments(*store, ids, o, std::cout);
+      compare_experiments(*store, ids, o, context, std::cout);
     }
   } catch (const run::ResultsStoreError& e) {
     throw UsageError(std::string("--db: ") + e.what());
@@ -143,19 +144,30 @@ void run_report(const ReportOptions& o) {
 
 }  // namespace
 
-void add_report_command(CLI::App& app) {
+void add_report_command(CLI::App& app, const CommandContext& context) {
   auto options = std::make_shared<ReportOptions>();
   CLI::App* command = app.add_subcommand(
       "report", "List the experiments of a results store, or compare chosen ones (statistics from their records)");
   command->add_option("--db", options->db, "The SQLite results store (written by evaluate/compare --db)")
       ->required();
-  command->add_option("--experiments", options->experiments, "Experiment ids to compare, e.g. 3,5 (default: list all)");
+  command
+      ->add_option("--experiments", options->experiments, "Experiment ids to compare, e.g. 3,5 (default: list all)")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            try {
+              parse_ids(text);
+            } catch (const std::exception& e) {
+              return std::string(e.what());
+            }
+            return std::string();
+          },
+          "ID,ID,..."));
   command->add_option("--json", options->json, "Write the chosen experiments' JSON reports to FILE");
   command->add_option("--csv", options->csv, "Write the chosen experiments' per-episode records to FILE");
   command->add_option("--ompl", options->ompl,
                       "Export the chosen experiments (default: all) to FILE in OMPL's benchmark database layout, "
                       "for Planner Arena");
-  command->callback([options] { run_report(*options); });
+  command->callback([options, &context] { run_report(*options, context); });
 }
 
 }  // namespace olfsearch::cli

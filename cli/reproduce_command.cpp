@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -21,6 +22,8 @@
 #include "cli/command.hpp"
 #include "cli/recording.hpp"
 #include "cli/options.hpp"
+#include "cli/threads.hpp"
+#include "cli/validators.hpp"
 #include "run/distributed.hpp"
 #include "reproduce/reproduction.hpp"
 
@@ -33,8 +36,8 @@ namespace {
 struct ReproduceOptions {
   std::string out = "out";
   bool quick = false;
-  std::string threads = "0";
-  std::string seed = std::to_string(kDefaultSeed);
+  unsigned threads = 0;
+  std::uint64_t seed = kDefaultSeed;
   std::string checkpoint;  // empty: none
   std::string db;          // empty: none
 };
@@ -127,8 +130,8 @@ void run_reproduce(const ReproduceOptions& o) {
   const reproduce::ReproductionPlan plan = o.quick ? reproduce::ReproductionPlan::quick() : reproduce::ReproductionPlan::full();
   reproduce::ExperimentContext context;
   context.out = o.out;
-  context.seed = parse_unsigned(o.seed, "--seed", 0);
-  context.threads = static_cast<unsigned>(parse_integer(o.threads, "--threads", 0, 1024));
+  context.seed = o.seed;
+  context.threads = resolve_threads(o.threads);
   if (isatty(STDERR_FILENO) != 0) context.progress = &std::cerr;
   context.log = &std::cout;
   prepare_output(context.out);
@@ -163,15 +166,16 @@ void run_reproduce(const ReproduceOptions& o) {
 
 }  // namespace
 
-void add_reproduce_command(CLI::App& app) {
+void add_reproduce_command(CLI::App& app, const CommandContext&) {
   auto options = std::make_shared<ReproduceOptions>();
   CLI::App* command = app.add_subcommand(
       "reproduce", "Run every experiment of the paper: data (CSV, JSON), figures (PNG, SVG) and report.md");
   command->add_option("--out", options->out, "Output directory (created if absent)")->capture_default_str();
   command->add_flag("--quick", options->quick, "The small plan (minutes, what `make run` runs) instead of the full one");
-  command->add_option("--threads", options->threads, "Worker threads (0: one per hardware thread)")
-      ->capture_default_str();
-  command->add_option("--seed", options->seed, "Run seed of every experiment")->capture_default_str();
+  add_threads_option(*command, options->threads);
+  command->add_option("--seed", options->seed, "Run seed of every experiment")
+      ->capture_default_str()
+      ->transform(unsigned_in(0, std::numeric_limits<std::uint64_t>::max()));
   command->add_option("--checkpoint", options->checkpoint,
                       "Append finished episodes to FILE and, when it exists, resume the reproduction it holds");
   command->add_option("--db", options->db, "Record every evaluation of the reproduction in the SQLite results store FILE");

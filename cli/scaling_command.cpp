@@ -1,18 +1,22 @@
 // `olfsearch scaling`: one policy at every y0 of a list, and power-law fits of its typical
-// search time against y0 (reproduce/reproduction_scaling.hpp); a table on stdout, JSON and the
+// search time against y0 (eval/reproduction_scaling.hpp); a table on stdout, JSON and the
 // plotting script's scaling.csv on request.
+#include <algorithm>
 #include <iostream>
 #include <limits>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "cli/exact_options.hpp"
 #include "cli/recording.hpp"
 #include "cli/command.hpp"
-#include "cli/exact_options.hpp"
 #include "cli/options.hpp"
+#include "cli/provenance.hpp"
+#include "cli/validators.hpp"
 #include "eval/exact_scaling.hpp"
 #include "reproduce/reproduction_scaling.hpp"
+#include "inference/lattice_likelihood.hpp"
 #include "policies/registry.hpp"
 
 namespace olfsearch::cli {
@@ -22,8 +26,8 @@ namespace {
 struct ScalingCommandOptions {
   std::string policy;
   std::string y0;
-  std::string x0 = "0";
-  std::string max_steps = std::to_string(eval::kDefaultMaxSteps);
+  int x0 = 0;
+  long max_steps = eval::kDefaultMaxSteps;
   std::string likelihood = "gauss";
   std::string wind;
   BatchOptions batch;
@@ -49,9 +53,9 @@ std::vector<int> parse_y0_list(const std::string& text) {
 reproduce::ScalingOptions scaling_options(const ScalingCommandOptions& o) {
   reproduce::ScalingOptions s;
   s.y0 = parse_y0_list(o.y0);
-  s.x0 = static_cast<int>(parse_integer(o.x0, "--x0", -10'000'000, 10'000'000));
+  s.x0 = o.x0;
   s.episodes = o.batch.episode_count();
-  s.max_steps = static_cast<long>(parse_integer(o.max_steps, "--max-steps", 1, std::numeric_limits<long>::max()));
+  s.max_steps = o.max_steps;
   s.likelihood = o.likelihood;
   if (!o.wind.empty()) s.wind = plume::parse_wind(o.wind);
   try {
@@ -62,14 +66,14 @@ reproduce::ScalingOptions scaling_options(const ScalingCommandOptions& o) {
   return s;
 }
 
-void run_exact_scaling(const ScalingCommandOptions& o) {
-  const auto policy = policies::builtin_registry().create(o.policy);
+void run_exact_scaling(const ScalingCommandOptions& o, const CommandContext& context) {
+  const auto policy = context.registry.create(o.policy);
   ExactLatticeOptions lattice = o.exact_options;
   lattice.wind = o.wind;
   const ExactRun run = lattice.resolve();
   eval::ExactScalingOptions options;
   options.y0 = parse_y0_list(o.y0);
-  options.x0 = static_cast<int>(parse_integer(o.x0, "--x0", -10'000'000, 10'000'000));
+  options.x0 = o.x0;
   options.wind = run.wind;
   options.exact = run.options;
   options.auto_tmax = run.auto_tmax;
@@ -85,7 +89,7 @@ void run_exact_scaling(const ScalingCommandOptions& o) {
   const eval::ExactScalingResult result = eval::exact_scaling_study(options, *policy);
   eval::print_exact_scaling_table(std::cout, result);
   if (json) {
-    *json << eval::to_json(result).dump(2) << "\n";
+    *json << json_document(context, "scaling", nlohmann::json::array({eval::to_json(result)})).dump(2) << "\n";
     close_output(*json, o.batch.json);
   }
   if (csv) {
@@ -94,11 +98,16 @@ void run_exact_scaling(const ScalingCommandOptions& o) {
   }
 }
 
-void run_scaling(const ScalingCommandOptions& o) {
-  if (o.exact) return run_exact_scaling(o);
-  const auto policy = policies::builtin_registry().create(o.policy);
+void run_scaling(const ScalingCommandOptions& o, const CommandContext& context) {
+  if (o.exact) return run_exact_scaling(o, context);
+  const auto policy = context.registry.create(o.policy);
   const reproduce::ScalingOptions options = scaling_options(o);
   const eval::EvaluatorOptions evaluator = o.batch.evaluator_options(policy->name());
+  if (policy->needs() == policies::BeliefNeed::posterior) {
+    ScenarioOptions farthest;  // the largest y0 holds the largest posterior
+    farthest.start = std::to_string(o.x0) + "," + std::to_string(*std::max_element(options.y0.begin(), options.y0.end()));
+    farthest.check_posterior_memory(*policy, evaluator.threads);
+  }
   // Every scenario is built (and so checked) before any file is opened or episode run.
   std::vector<eval::RunConfig> runs;
   for (std::size_t i = 0; i < options.y0.size(); ++i) {
@@ -118,7 +127,7 @@ void run_scaling(const ScalingCommandOptions& o) {
           const eval::EvaluatorOptions& e) { return runner->evaluate(scenario, p, episodes, e); });
   reproduce::print_scaling_table(std::cout, result);
   if (json) {
-    *json << reproduce::to_json(result).dump(2) << "\n";
+    *json << json_document(context, "scaling", nlohmann::json::array({reproduce::to_json(result)})).dump(2) << "\n";
     close_output(*json, o.batch.json);
   }
   if (csv) {
@@ -131,33 +140,48 @@ void run_scaling(const ScalingCommandOptions& o) {
 
 }  // namespace
 
-void add_scaling_command(CLI::App& app) {
+void add_scaling_command(CLI::App& app, const CommandContext& context) {
   auto options = std::make_shared<ScalingCommandOptions>();
   CLI::App* command = app.add_subcommand(
       "scaling", "Evaluate one policy at several distances y0 and fit its typical search time as A y0^k");
   command->add_option("--policy", options->policy, "Policy spec NAME or NAME:k=v,k=v (see `olfsearch policies`)")
       ->required();
   command->add_option("--y0", options->y0, "Comma-separated distances downwind of the source, e.g. 25,50,100,200")
-      ->required();
-  command->add_option("--x0", options->x0, "Crosswind offset of every start")->capture_default_str();
+      ->required()
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            try {
+              parse_y0_list(text);
+            } catch (const std::exception& e) {
+              const std::string reason = e.what();
+              return reason.rfind("--y0 ", 0) == 0 ? reason.substr(5) : reason;
+            }
+            return std::string();
+          },
+          "Y,Y,..."));
+  command->add_option("--x0", options->x0, "Crosswind offset of every start")
+      ->capture_default_str()
+      ->transform(whole_in(-10'000'000, 10'000'000));
   command->add_option("--max-steps", options->max_steps, "Step limit per episode (censored beyond)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->transform(count_in(1, static_cast<std::uint64_t>(std::numeric_limits<long>::max())));
   command->add_option("--likelihood", options->likelihood, "Posterior likelihood, gauss (Eq. 1) or exact")
-      ->capture_default_str();
-  command->add_option("--wind", options->wind, "Wind increments pL,p0,pR (default 1/3 each)");
+      ->capture_default_str()
+      ->check(CLI::IsMember(inference::lattice_likelihood_names()));
+  command->add_option("--wind", options->wind, "Wind increments pL,p0,pR (default 1/3 each)")->check(wind_text());
   add_batch_options(*command, options->batch);
   add_recording_options(*command, options->batch);
   // --json and --csv say what they hold here (add_batch_options describes evaluate's).
   command->get_option("--json")->description(
-      "Write {policy, x0, runs: [one evaluate-style object per y0], fit (the median's), fits: {median, mean, t_s}} "
-      "to FILE");
+      "Write the study, {policy, x0, runs: [one evaluate-style object per y0], fit (the median's), fits: {median, "
+      "mean, t_s}}, as the one element of the results list (cli/provenance.hpp) to FILE");
   command->get_option("--csv")->description(
       "Write one row per y0 (docs/plots/README.md's scaling.csv: median with its interval, mean, fitted t_s) to FILE");
   command->add_flag("--exact", options->exact,
                     "Exact laws by dynamic programming instead of episodes (cone, pruned, passive): local exponents "
                     "between successive y0 without sampling error; --episodes, --seed and --likelihood do not apply");
   add_exact_lattice_options(*command, options->exact_options, false);
-  command->callback([options] { run_scaling(*options); });
+  command->callback([options, &context] { run_scaling(*options, context); });
 }
 
 }  // namespace olfsearch::cli

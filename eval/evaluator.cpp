@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <mutex>
+#include <optional>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -63,7 +64,8 @@ std::vector<EpisodeRecord> Evaluator::run(std::span<const std::uint64_t> indices
     }
   };
   run_on_workers(order.size(), *policy_, work,
-                 {.threads = options_.threads, .progress = options_.progress, .progress_label = options_.progress_label});
+                 {.threads = options_.threads, .progress = options_.progress, .progress_label = options_.progress_label,
+                  .progress_end = options_.progress_end});
   return records;
 }
 

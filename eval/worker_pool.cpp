@@ -7,6 +7,7 @@
 #include <exception>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -64,18 +65,25 @@ void run_on_workers(std::size_t count, const policies::Policy& policy,
   if (thread_count == 1 && options.progress == nullptr) {
     worker(*clones.front());
   } else {
+    // The progress line's clock starts before the first worker does, so that its rate
+    // counts all the work (started after them, it could show millions per second).
+    std::optional<ProgressLine> line;
+    if (options.progress != nullptr) line.emplace(*options.progress, count, options.progress_label);
     std::vector<std::jthread> pool;
     for (unsigned t = 0; t < thread_count; ++t) pool.emplace_back(worker, std::ref(*clones[t]));
-    if (options.progress != nullptr) {
-      ProgressLine line(*options.progress, count, options.progress_label);
+    if (line) {
       std::unique_lock lock(mutex);
       while (!finished.wait_for(lock, kProgressInterval, [&] { return stop || done == count; })) {
         lock.unlock();
-        line.update(done);
+        line->update(done);
         lock.lock();
       }
       lock.unlock();
-      line.finish(done);
+      if (options.progress_end == ProgressEnd::erase) {
+        line->erase();
+      } else {
+        line->finish(done);
+      }
     }
     pool.clear();  // joins
   }

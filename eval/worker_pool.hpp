@@ -13,6 +13,7 @@
 #include <ostream>
 #include <string>
 
+#include "eval/progress.hpp"
 #include "policies/policy.hpp"
 
 namespace olfsearch::eval {
@@ -26,6 +27,8 @@ struct PoolOptions {
   // Where the calling thread shows done/total while the workers run; null for none.
   std::ostream* progress = nullptr;
   std::string progress_label = "items";
+  // Whether the line stays with its final count or is erased (a caller printing a table).
+  ProgressEnd progress_end = ProgressEnd::keep;
 };
 
 // Calls work(item, policy) once for every item in [0, count), policy being the calling

@@ -24,7 +24,10 @@ const std::string kBinary = OLFSEARCH_BINARY;
 
 // A report without what depends on how it ran (time, threads, ranks), at any depth; notes
 // for people carry durations too.
+// The results of a JSON document (cli/provenance.hpp): its provenance names the command
+// line and the time, which differ from run to run by design.
 nlohmann::json without_cost(nlohmann::json report) {
+  if (report.is_object() && report.contains("results")) return without_cost(report["results"]);
   if (report.is_array()) {
     for (auto& r : report) r = without_cost(r);
   } else if (report.is_object()) {

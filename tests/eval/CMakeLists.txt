@@ -13,3 +13,4 @@ olfsearch_test(eval_exact_evaluator_test SOURCES exact_evaluator_test.cpp DEPEND
 olfsearch_test(eval_windy_scenario_test SOURCES windy_scenario_test.cpp DEPENDS olfsearch::eval)
 # The worlds whose plume has a state (filaments, movies) as scenarios.
 olfsearch_test(eval_filament_scenario_test SOURCES filament_scenario_test.cpp DEPENDS olfsearch::eval)
+olfsearch_test(eval_progress_test SOURCES progress_test.cpp DEPENDS olfsearch::eval)
