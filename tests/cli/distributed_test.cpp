@@ -137,7 +137,8 @@ TEST(DistributedRun, ACheckpointOfOneProcessResumesOverTwoRanks) {
             0);
   std::string text = read_file(checkpoint);
   std::size_t end = 0;
-  for (int line = 0; line < 2 + 700; ++line)  // the header, the run, 700 episodes end = text.find('\n', end) + 1;
+  // The header, the run's declaration, then 700 episodes.
+  for (int line = 0; line < 2 + 700; ++line) end = text.find('\n', end) + 1;
   write_file(checkpoint, text.substr(0, end));
 
   const Result two = run(mpirun(2, run_args + outputs(dir, "two") + std::vector<std::string>{"--checkpoint", checkpoint}),

@@ -48,7 +48,7 @@ TEST(ReproductionPlots, TheScriptDrawsEveryFigureFromATinyRun) {
     s.options.max_steps = 300;
   }
   const auto results = reproduce(plan, context);
-  ASSERT_EQ(results.size(), 7u);
+  ASSERT_EQ(results.size(), 8u);  // the paper's seven, and the windy benchmark's counterturning claims
   for (const ExperimentResult& r : results) EXPECT_FALSE(r.files.empty()) << r.name << " failed: " << r.notes.back();
 
   const std::string script = OLFSEARCH_PLOTS_SCRIPT;
