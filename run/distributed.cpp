@@ -394,13 +394,24 @@ void MpiSession::abort([[maybe_unused]] int status) const {
 #endif
 }
 
-int process_rank() {
 #ifdef OLFSEARCH_WITH_MPI
+namespace {
+
+// Whether MPI calls may be made now: joined, and not yet finalised.
+bool mpi_active() {
   int initialized = 0;
   int finalized = 0;
   MPI_Initialized(&initialized);
   MPI_Finalized(&finalized);
-  if (initialized != 0 && finalized == 0) {
+  return initialized != 0 && finalized == 0;
+}
+
+}  // namespace
+#endif
+
+int process_rank() {
+#ifdef OLFSEARCH_WITH_MPI
+  if (mpi_active()) {
     int rank = 0;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     return rank;
@@ -411,11 +422,7 @@ int process_rank() {
 
 int process_count() {
 #ifdef OLFSEARCH_WITH_MPI
-  int initialized = 0;
-  int finalized = 0;
-  MPI_Initialized(&initialized);
-  MPI_Finalized(&finalized);
-  if (initialized != 0 && finalized == 0) {
+  if (mpi_active()) {
     int size = 1;
     MPI_Comm_size(MPI_COMM_WORLD, &size);
     return size;
