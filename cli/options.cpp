@@ -3,12 +3,12 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <limits>
+#include <optional>
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -18,63 +18,46 @@
 #include "cli/validators.hpp"
 #include "eval/episode_record.hpp"
 #include "inference/lattice_likelihood.hpp"
+#include "plume/numbers.hpp"
 #include "run/distributed.hpp"
 #include "stats/survival_estimator.hpp"
 
 namespace olfsearch::cli {
 
-namespace {
-
-bool whole_number(const std::string& text, long long& value) {
-  const char* begin = text.data();
-  const char* end = begin + text.size();
-  const auto [ptr, ec] = std::from_chars(begin, end, value);
-  return !text.empty() && ec == std::errc() && ptr == end;
-}
-
-}  // namespace
-
 plume::Site parse_site(const std::string& text, const std::string& option) {
   const auto comma = text.find(',');
-  long long x = 0;
-  long long y = 0;
-  const bool ok = comma != std::string::npos && whole_number(text.substr(0, comma), x) &&
-                  whole_number(text.substr(comma + 1), y) && x >= std::numeric_limits<int>::min() &&
-                  x <= std::numeric_limits<int>::max() && y >= std::numeric_limits<int>::min() &&
-                  y <= std::numeric_limits<int>::max();
-  if (!ok) throw UsageError(option + " expects two whole numbers X,Y, got '" + text + "'");
-  return {static_cast<int>(x), static_cast<int>(y)};
+  const std::optional<long long> x = comma == std::string::npos ? std::nullopt : plume::read_integer(text.substr(0, comma));
+  const std::optional<long long> y = comma == std::string::npos ? std::nullopt : plume::read_integer(text.substr(comma + 1));
+  const auto fits = [](const std::optional<long long>& v) {
+    return v && *v >= std::numeric_limits<int>::min() && *v <= std::numeric_limits<int>::max();
+  };
+  if (!fits(x) || !fits(y)) throw UsageError(option + " expects two whole numbers X,Y, got '" + text + "'");
+  return {static_cast<int>(*x), static_cast<int>(*y)};
 }
 
 long long parse_integer(const std::string& text, const std::string& option, long long lowest, long long highest) {
-  long long value = 0;
-  if (!whole_number(text, value)) throw UsageError(option + " expects a whole number, got '" + text + "'");
-  if (value < lowest || value > highest) {
+  const std::optional<long long> value = plume::read_integer(text);
+  if (!value) throw UsageError(option + " expects a whole number, got '" + text + "'");
+  if (*value < lowest || *value > highest) {
     throw UsageError(option + " must lie in [" + std::to_string(lowest) + ", " + std::to_string(highest) +
                      "], got " + text);
   }
-  return value;
+  return *value;
 }
 
 std::uint64_t parse_unsigned(const std::string& text, const std::string& option, std::uint64_t lowest) {
-  std::uint64_t value = 0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (text.empty() || ec != std::errc() || ptr != end) {
+  const std::optional<unsigned long long> value = plume::read_unsigned(text);
+  if (!value) {
     throw UsageError(option + " expects a whole number >= " + std::to_string(lowest) + ", got '" + text + "'");
   }
-  if (value < lowest) throw UsageError(option + " must be at least " + std::to_string(lowest) + ", got " + text);
-  return value;
+  if (*value < lowest) throw UsageError(option + " must be at least " + std::to_string(lowest) + ", got " + text);
+  return *value;
 }
 
 double parse_real(const std::string& text, const std::string& option) {
-  double value = 0.0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value)) {
-    throw UsageError(option + " expects a finite number, got '" + text + "'");
-  }
-  return value;
+  const std::optional<double> value = plume::read_real(text);
+  if (!value) throw UsageError(option + " expects a finite number, got '" + text + "'");
+  return *value;
 }
 
 bool ScenarioOptions::isotropic() const { return model == "isotropic"; }

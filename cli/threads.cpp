@@ -4,13 +4,14 @@
 #include <sched.h>
 
 #include <algorithm>
-#include <charconv>
 #include <initializer_list>
-#include <string_view>
+#include <limits>
+#include <optional>
 #include <thread>
 
 #include "cli/options.hpp"
 #include "cli/validators.hpp"
+#include "plume/numbers.hpp"
 
 namespace olfsearch::cli {
 
@@ -21,9 +22,11 @@ bool environment_number(std::initializer_list<const char*> names, unsigned& valu
   for (const char* name : names) {
     const char* text = std::getenv(name);
     if (text == nullptr) continue;
-    const std::string_view s(text);
-    const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
-    if (ec == std::errc() && ptr == s.data() + s.size()) return true;
+    const std::optional<unsigned long long> number = plume::read_unsigned(text);
+    if (number && *number <= std::numeric_limits<unsigned>::max()) {
+      value = static_cast<unsigned>(*number);
+      return true;
+    }
   }
   return false;
 }

@@ -1,23 +1,26 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "cli/validators.hpp"
 
-#include <charconv>
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "cli/command.hpp"
 #include "cli/options.hpp"
+#include "plume/numbers.hpp"
 #include "plume/plume_params.hpp"
 
 namespace olfsearch::cli {
 
 namespace {
 
-std::string shown(double v) {
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, r.ptr);
+std::string shown(double v) { return plume::shortest(v); }
+
+bool all_digits(const std::string& text) {
+  return !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
 }
 
 // The count `text` stands for, or the reason it stands for none. Scientific notation goes
@@ -26,22 +29,22 @@ std::string shown(double v) {
 std::string read_count(const std::string& text, std::uint64_t lowest, std::uint64_t highest, std::uint64_t& value,
                        bool scientific = true) {
   const std::string wanted = "a whole number in [" + std::to_string(lowest) + ", " + std::to_string(highest) + "]";
-  const char* begin = text.data();
-  const char* end = begin + text.size();
   if (text.empty()) return "expects " + wanted + ", got nothing";
-  const auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec == std::errc::result_out_of_range) return "must be at most " + std::to_string(highest) + ", got " + text;
-  if ((ec != std::errc() || ptr != end) && !scientific) return "expects " + wanted + ", got '" + text + "'";
-  if (ec != std::errc() || ptr != end) {
-    double real = 0.0;
-    const auto [rptr, rec] = std::from_chars(begin, end, real);
-    if (rec != std::errc() || rptr != end || !std::isfinite(real)) return "expects " + wanted + ", got '" + text + "'";
-    if (real != std::floor(real)) return "expects a whole number, got " + text;
-    if (real < static_cast<double>(lowest)) return "must be at least " + std::to_string(lowest) + ", got " + text;
-    if (real > static_cast<double>(highest) || real > 9007199254740992.0) {
+  if (const std::optional<unsigned long long> whole = plume::read_unsigned(text)) {
+    value = *whole;
+  } else if (all_digits(text)) {
+    return "must be at most " + std::to_string(highest) + ", got " + text;
+  } else if (!scientific) {
+    return "expects " + wanted + ", got '" + text + "'";
+  } else {
+    const std::optional<double> real = plume::read_real(text);
+    if (!real) return "expects " + wanted + ", got '" + text + "'";
+    if (*real != std::floor(*real)) return "expects a whole number, got " + text;
+    if (*real < static_cast<double>(lowest)) return "must be at least " + std::to_string(lowest) + ", got " + text;
+    if (*real > static_cast<double>(highest) || *real > 9007199254740992.0) {
       return "must be at most " + std::to_string(highest) + ", got " + text;
     }
-    value = static_cast<std::uint64_t>(real);
+    value = static_cast<std::uint64_t>(*real);
   }
   if (value < lowest) return "must be at least " + std::to_string(lowest) + ", got " + text;
   if (value > highest) return "must be at most " + std::to_string(highest) + ", got " + text;
@@ -105,12 +108,9 @@ CLI::Validator whole_in(long long lowest, long long highest) {
 CLI::Validator real_in(double lowest, double highest) {
   return CLI::Validator(
       [lowest, highest](std::string& text) {
-        double value = 0.0;
-        const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-        if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(value)) {
-          return "expects a finite number, got '" + text + "'";
-        }
-        if (value < lowest || value > highest) {
+        const std::optional<double> value = plume::read_real(text);
+        if (!value) return "expects a finite number, got '" + text + "'";
+        if (*value < lowest || *value > highest) {
           return "must lie in [" + shown(lowest) + ", " + shown(highest) + "], got " + text;
         }
         return std::string();
