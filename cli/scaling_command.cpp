@@ -3,6 +3,8 @@
 // search time against y0 (reproduce/reproduction_scaling.hpp); a table on stdout, JSON and the
 // plotting script's scaling.csv on request.
 #include <algorithm>
+#include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -29,14 +31,63 @@ struct ScalingCommandOptions {
   std::string policy;
   std::string y0;
   int x0 = 0;
-  long max_steps = eval::kDefaultMaxSteps;
-  std::string likelihood = "gauss";
-  std::string wind;
+  // The world, as `evaluate` takes it; the axis's values replace one of its settings.
+  ScenarioOptions scenario;
+  std::string axis = "y0";
   BatchOptions batch;
   // --exact: the exact laws (eval/exact_scaling.hpp) instead of episodes.
   bool exact = false;
   ExactLatticeOptions exact_options;
 };
+
+// A setting of one world that a study can vary: its name (--vary NAME), the worlds that
+// have it, and where its value goes.
+struct Axis {
+  const char* name;
+  std::vector<std::string> models;
+  std::function<void(ScenarioOptions&, int x0, int value)> set;
+};
+
+const std::vector<Axis>& axes() {
+  static const std::vector<Axis> all = {
+      {"y0", {"lattice"}, [](ScenarioOptions& o, int x0, int v) { o.start = std::to_string(x0) + "," + std::to_string(v); }},
+      {"prior-depth", {"lattice"}, [](ScenarioOptions& o, int, int v) { o.prior_depth = v; }},
+      {"lambda", {"isotropic"}, [](ScenarioOptions& o, int, int v) { o.lambda = std::to_string(v); }},
+      {"intensity", {"isotropic"}, [](ScenarioOptions& o, int, int v) { o.intensity = std::to_string(v); }},
+      {"grid", {"isotropic"}, [](ScenarioOptions& o, int, int v) { o.grid = std::to_string(v); }},
+      {"v-bar", {"windy"}, [](ScenarioOptions& o, int, int v) { o.v_bar = std::to_string(v); }},
+      {"tau-bar", {"windy"}, [](ScenarioOptions& o, int, int v) { o.tau_bar = std::to_string(v); }},
+      {"r-bar", {"windy"}, [](ScenarioOptions& o, int, int v) { o.r_bar = std::to_string(v); }},
+      {"cells-per-lambda", {"windy"}, [](ScenarioOptions& o, int, int v) { o.cells_per_lambda = std::to_string(v); }},
+      {"downwind", {"filament"}, [](ScenarioOptions& o, int, int v) { o.stateful.downwind = std::to_string(v); }},
+      {"release-rate", {"filament"}, [](ScenarioOptions& o, int, int v) { o.stateful.release_rate = std::to_string(v); }},
+      {"lifetime", {"filament"}, [](ScenarioOptions& o, int, int v) { o.stateful.lifetime = std::to_string(v); }},
+      {"movie-y", {"movie"},
+       [](ScenarioOptions& o, int x0, int v) { o.stateful.movie_start = std::to_string(x0) + "," + std::to_string(v); }},
+  };
+  return all;
+}
+
+std::vector<std::string> axis_names() {
+  std::vector<std::string> names;
+  for (const Axis& a : axes()) names.emplace_back(a.name);
+  return names;
+}
+
+// The axis `name` of the chosen world; refuses one the world does not have, naming those it has.
+const Axis& axis_of(const std::string& name, const std::string& model) {
+  std::string theirs;
+  const Axis* found = nullptr;
+  for (const Axis& a : axes()) {
+    if (std::find(a.models.begin(), a.models.end(), model) == a.models.end()) continue;
+    theirs += (theirs.empty() ? "" : ", ") + std::string(a.name);
+    if (a.name == name) found = &a;
+  }
+  if (found == nullptr) {
+    throw UsageError("--vary " + name + " is not a setting of --model " + model + " (it takes " + theirs + ")");
+  }
+  return *found;
+}
 
 std::vector<int> parse_y0_list(const std::string& text) {
   std::vector<int> values;
@@ -53,15 +104,33 @@ std::vector<int> parse_y0_list(const std::string& text) {
 }
 
 reproduce::ScalingOptions scaling_options(const ScalingCommandOptions& o) {
+  const ScenarioOptions& world = o.scenario;
+  const Axis& axis = axis_of(o.axis, world.model);
+  if (!world.start.empty() && std::string(axis.name) == "y0") {
+    throw UsageError("--start does not apply to scaling over y0 (the starts are --x0 with each of --y0)");
+  }
   reproduce::ScalingOptions s;
   s.y0 = parse_y0_list(o.y0);
   s.x0 = o.x0;
   s.episodes = o.batch.episode_count();
-  s.max_steps = o.max_steps;
-  s.likelihood = o.likelihood;
-  if (!o.wind.empty()) s.wind = plume::parse_wind(o.wind);
+  s.max_steps = world.max_steps;
+  s.axis = axis.name;
+  const int x0 = o.x0;
+  s.scenario_at = [world, &axis, x0](int value) {
+    ScenarioOptions at = world;
+    axis.set(at, x0, value);
+    return at.scenario();
+  };
   try {
     s.validate();
+    if (s.axis == "y0") {
+      for (const int y : s.y0) {
+        if (std::abs(x0) > y) {
+          throw std::invalid_argument("no patch reaches (" + std::to_string(x0) + ", " + std::to_string(y) +
+                                      "): |x0| must not exceed y0");
+        }
+      }
+    }
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
@@ -71,7 +140,8 @@ reproduce::ScalingOptions scaling_options(const ScalingCommandOptions& o) {
 void run_exact_scaling(const ScalingCommandOptions& o, const CommandContext& context) {
   const auto policy = context.registry.create(o.policy);
   ExactLatticeOptions lattice = o.exact_options;
-  lattice.wind = o.wind;
+  if (o.scenario.model != "lattice") throw UsageError("--exact applies to --model lattice only");
+  lattice.wind = o.scenario.wind;
   const ExactRun run = lattice.resolve();
   eval::ExactScalingOptions options;
   options.y0 = parse_y0_list(o.y0);
@@ -105,8 +175,8 @@ void run_scaling(const ScalingCommandOptions& o, const CommandContext& context) 
   const reproduce::ScalingOptions options = scaling_options(o);
   const eval::EvaluatorOptions evaluator = o.batch.evaluator_options(policy->name());
   if (policy->needs() == policies::BeliefNeed::posterior) {
-    ScenarioOptions farthest;  // the largest y0 holds the largest posterior
-    farthest.start = std::to_string(o.x0) + "," + std::to_string(*std::max_element(options.y0.begin(), options.y0.end()));
+    ScenarioOptions farthest = o.scenario;  // the largest value holds the largest posterior here
+    axis_of(options.axis, o.scenario.model).set(farthest, o.x0, *std::max_element(options.y0.begin(), options.y0.end()));
     farthest.check_posterior_memory(*policy, evaluator.threads);
   }
   // Every scenario is built (and so checked) before any file is opened or episode run.
@@ -120,8 +190,9 @@ void run_scaling(const ScalingCommandOptions& o, const CommandContext& context) 
   const auto csv = open_output(o.batch.csv, "--csv");
   const auto runner = open_runner("scaling", {{"runs", runs}}, o.batch.checkpoint, o.batch.db);
 
-  std::cout << policies::to_spec(*policy) << " at y0 = " << o.y0 << " (x0 = " << options.x0 << "), "
-            << options.episodes << " episodes each\n";
+  std::cout << policies::to_spec(*policy) << " at " << options.axis << " = " << o.y0
+            << (options.axis == "y0" ? " (x0 = " + std::to_string(options.x0) + ")" : " (--model " + o.scenario.model + ")")
+            << ", " << options.episodes << " episodes each\n";
   const reproduce::ScalingResult result = reproduce::scaling_study(
       options, *policy, evaluator, {},
       [&](const eval::Scenario& scenario, const policies::Policy& p, std::uint64_t episodes,
@@ -146,7 +217,10 @@ void add_scaling_command(CLI::App& app, const CommandContext& context) {
       "scaling", "Evaluate one policy at several distances y0 and fit its typical search time as A y0^k");
   command->add_option("--policy", options->policy, "Policy spec NAME or NAME:k=v,k=v (see `olfsearch policies`)")
       ->required();
-  command->add_option("--y0", options->y0, "Comma-separated distances downwind of the source, e.g. 25,50,100,200")
+  command
+      ->add_option("--y0,--values", options->y0,
+                   "Comma-separated values of the axis (--vary), e.g. 25,50,100,200: by default the distances "
+                   "downwind of the source on the lattice")
       ->required()
       ->check(CLI::Validator(
           [](std::string& text) {
@@ -159,16 +233,17 @@ void add_scaling_command(CLI::App& app, const CommandContext& context) {
             return std::string();
           },
           "Y,Y,..."));
-  command->add_option("--x0", options->x0, "Crosswind offset of every start")
+  command->add_option("--x0", options->x0, "Lattice: crosswind offset of every start (movie: the start's X)")
       ->capture_default_str()
       ->transform(whole_in(-10'000'000, 10'000'000));
-  command->add_option("--max-steps", options->max_steps, "Step limit per episode (censored beyond)")
+  command
+      ->add_option("--vary", options->axis,
+                   "The world's setting the values replace: y0 or prior-depth (lattice), lambda, intensity or grid "
+                   "(isotropic), v-bar, tau-bar, r-bar or cells-per-lambda (windy), downwind (m), release-rate or "
+                   "lifetime (filament), movie-y (movie: the start's Y in cells)")
       ->capture_default_str()
-      ->transform(count_in(1, static_cast<std::uint64_t>(std::numeric_limits<long>::max())));
-  command->add_option("--likelihood", options->likelihood, "Posterior likelihood, gauss (Eq. 1) or exact")
-      ->capture_default_str()
-      ->check(CLI::IsMember(inference::lattice_likelihood_names()));
-  command->add_option("--wind", options->wind, "Wind increments pL,p0,pR (default 1/3 each)")->check(wind_text());
+      ->check(CLI::IsMember(axis_names()));
+  add_scenario_options(*command, options->scenario);
   add_batch_options(*command, options->batch);
   add_recording_options(*command, options->batch);
   // --json and --csv say what they hold here (add_batch_options describes evaluate's).

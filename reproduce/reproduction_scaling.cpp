@@ -120,7 +120,7 @@ void ScalingOptions::validate() const {
   for (const int y : y0) {
     if (y < 1) throw std::invalid_argument("every y0 must be >= 1 (downwind of the source), got " + std::to_string(y));
     if (!seen.insert(y).second) throw std::invalid_argument("y0 " + std::to_string(y) + " is given twice");
-    if (std::abs(x0) > y) {
+    if (!scenario_at && std::abs(x0) > y) {
       throw std::invalid_argument("no patch reaches (" + std::to_string(x0) + ", " + std::to_string(y) +
                                   "): |x0| must not exceed y0");
     }
@@ -139,6 +139,7 @@ void ScalingOptions::validate() const {
 }
 
 eval::Scenario scaling_scenario(const ScalingOptions& options, int y0) {
+  if (options.scenario_at) return options.scenario_at(y0);
   eval::LatticeScenarioConfig config;
   config.wind = options.wind;
   config.start = {options.x0, y0};
@@ -171,9 +172,10 @@ ScalingResult scaling_study(const ScalingOptions& options, const policies::Polic
   ScalingResult result;
   result.policy = policies::to_spec(policy);
   result.x0 = options.x0;
+  result.axis = options.axis;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     eval::EvaluatorOptions o = evaluator;
-    o.progress_label = result.policy + " y0=" + std::to_string(options.y0[i]);
+    o.progress_label = result.policy + " " + options.axis + "=" + std::to_string(options.y0[i]);
     const std::uint64_t episodes = options.episodes_at(i);
     eval::Evaluation evaluation = runner ? runner(scenarios[i], policy, episodes, o)
                                          : plain->evaluate(scenarios[i], policy, episodes, o);
@@ -200,7 +202,7 @@ nlohmann::json to_json(const ScalingResult& result) {
   for (const LocalExponent& l : result.local_exponents) {
     local.push_back({{"y0", {l.y0_lo, l.y0_hi}}, {"exponent", number(l.exponent)}, {"exponent_se", number(l.exponent_se)}});
   }
-  return {{"policy", result.policy},
+  nlohmann::json out = {{"policy", result.policy},
           {"x0", result.x0},
           {"runs", runs},
           {"fit", fit_json(result.fit(), result.points)},
@@ -210,6 +212,8 @@ nlohmann::json to_json(const ScalingResult& result) {
             {"t_s", fit_json(result.t_s_fit, result.points)}}},
           {"local_exponents", local},
           {"wall_seconds", result.wall_seconds}};
+  if (result.axis != "y0") out["axis"] = result.axis;
+  return out;
 }
 
 void write_scaling_csv_header(std::ostream& out) {
@@ -245,8 +249,10 @@ void write_scaling_fits_csv_rows(std::ostream& out, const ScalingResult& result,
 
 void print_scaling_table(std::ostream& out, const ScalingResult& result) {
   char line[256];
-  out << result.policy << " from x0 = " << result.x0 << ":\n";
-  std::snprintf(line, sizeof line, "%7s %9s %9s %10s %21s %18s %18s\n", "y0", "episodes", "miss", "median",
+  const bool lattice_axis = result.axis == "y0";
+  out << result.policy << (lattice_axis ? " from x0 = " + std::to_string(result.x0) : " against " + result.axis)
+      << ":\n";
+  std::snprintf(line, sizeof line, "%7s %9s %9s %10s %21s %18s %18s\n", result.axis.substr(0, 7).c_str(), "episodes", "miss", "median",
                 "median 95% CI", "mean +- se", "t_s +- se");
   out << line;
   for (const ScalingPoint& p : result.points) {
@@ -258,7 +264,9 @@ void print_scaling_table(std::ostream& out, const ScalingResult& result) {
                   format_with_error(p.t_s, p.t_s_se).c_str());
     out << line;
   }
-  const double paper = paper_scaling_exponent(policies::parse_policy_spec(result.policy).name);
+  // The paper's exponents are those of the lattice's distance y0.
+  const double paper =
+      lattice_axis ? paper_scaling_exponent(policies::parse_policy_spec(result.policy).name) : std::nan("");
   for (const StatisticFit* f : {&result.median_fit, &result.mean_fit, &result.t_s_fit}) {
     out << "  fit of the " << f->statistic << (f == &result.median_fit ? " (the headline `fit`)" : "") << ": ";
     if (!f->fit) {

@@ -51,11 +51,17 @@ struct ScalingOptions {
   long max_steps = eval::kDefaultMaxSteps;
   std::string likelihood = "gauss";
   plume::PlumeParams wind;
+  // Another world than the lattice, or a lattice set up beyond the fields above: the
+  // scenario at each value of the study's axis (`y0` then holds the axis's values, which
+  // need not be distances), named by `axis` (e.g. "lambda"). Empty: the lattice from
+  // (x0, y0) with the fields above, and the axis is "y0".
+  std::function<eval::Scenario(int value)> scenario_at;
+  std::string axis = "y0";
 
   // The episodes at the i-th y0.
   std::uint64_t episodes_at(std::size_t i) const { return episodes_per_y0.empty() ? episodes : episodes_per_y0.at(i); }
   // Throws std::invalid_argument naming what is wrong: no y0, a y0 < 1, a y0 given twice,
-  // |x0| > y0 (no patch reaches the start), episodes < 1 (or episodes_per_y0 not one
+  // |x0| > y0 on the lattice's own axis (no patch reaches the start), episodes < 1 (or episodes_per_y0 not one
   // count >= 1 per y0), max_steps < 1.
   void validate() const;
 };
@@ -91,6 +97,7 @@ using LocalExponent = eval::LocalExponent;
 
 struct ScalingResult {
   std::string policy;  // the spec with every parameter
+  std::string axis = "y0";  // what the points' `y0` are (ScalingOptions::axis)
   int x0 = 0;
   std::vector<ScalingPoint> points;
   StatisticFit median_fit;
@@ -108,7 +115,7 @@ struct ScalingResult {
 using EvaluationRunner = std::function<eval::Evaluation(const eval::Scenario&, const policies::Policy&,
                                                         std::uint64_t episodes, const eval::EvaluatorOptions&)>;
 
-// The scenario of one y0 of the study.
+// The scenario of one y0 of the study (options.scenario_at's, when set).
 eval::Scenario scaling_scenario(const ScalingOptions& options, int y0);
 
 // Evaluates `policy` at every y0 in the order given (same seed at each) and fits the
@@ -123,7 +130,7 @@ ScalingResult scaling_study(const ScalingOptions& options, const policies::Polic
 // Refits the points already in `result` (what scaling_study does after the last y0).
 void fit_scaling(ScalingResult& result);
 
-// JSON: {"policy", "x0", "runs": [one evaluate-style object per y0, with "y0" and
+// JSON: {"policy", "x0", ("axis" when it is not "y0"), "runs": [one evaluate-style object per y0, with "y0" and
 // "t_s_fit" added], "fit": {statistic, exponent, exponent_se, exponent_se_scatter,
 // prefactor, prefactor_se, reduced_chi_square, points, y0_range}, "fits": {"median",
 // "mean", "t_s"} of the same shape (null when not fitted), "local_exponents", "wall_seconds"}.

@@ -64,6 +64,35 @@ TEST(ScalingCommand, GivesTheSameNumbersWhateverTheThreadCount) {
   EXPECT_EQ(read_file(dir / "1.csv"), read_file(dir / "2.csv"));
 }
 
+// Every world `evaluate` takes, through the same options; the axis is one of its settings.
+TEST(ScalingCommand, TakesEveryWorldOfEvaluateWithTheSettingItVaries) {
+  const ScratchDir dir;
+  struct World {
+    std::vector<std::string> args;
+    std::string axis;
+  };
+  const std::vector<World> worlds = {
+      {{"--model", "isotropic", "--dims", "1", "--policy", "infotaxis", "--vary", "lambda", "--values", "1,2"}, "lambda"},
+      {{"--model", "windy", "--policy", "infotaxis", "--vary", "r-bar", "--values", "1,2", "--max-steps", "300"}, "r-bar"},
+      {{"--model", "filament", "--policy", "cast-and-surge", "--vary", "downwind", "--values", "1,2"}, "downwind"},
+      {{"--policy", "infotaxis", "--vary", "prior-depth", "--values", "10,20", "--start", "0,5"}, "prior-depth"},
+  };
+  for (const World& w : worlds) {
+    std::vector<std::string> argv = {kBinary, "scaling", "--episodes", "12", "--seed", "3", "--json",
+                                     (dir / "w.json").string()};
+    argv.insert(argv.end(), w.args.begin(), w.args.end());
+    const Result r = run(argv, dir);
+    ASSERT_EQ(r.status, 0) << w.axis << ": " << r.err;
+    const nlohmann::json study = nlohmann::json::parse(read_file(dir / "w.json"))["results"][0];
+    EXPECT_EQ(study["axis"], w.axis);
+    ASSERT_EQ(study["runs"].size(), 2u) << w.axis;
+    EXPECT_EQ(study["runs"][0]["episodes"], 12) << w.axis;
+    // The two runs differ in the varied setting only, so their scenarios differ.
+    EXPECT_NE(study["runs"][0]["scenario"], study["runs"][1]["scenario"]) << w.axis;
+    EXPECT_THAT(r.out, HasSubstr("against " + w.axis));
+  }
+}
+
 struct BadInput {
   std::string name;
   std::vector<std::string> args;
@@ -97,6 +126,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"UnknownLikelihood", {"scaling", "--policy", "cone", "--y0", "10", "--likelihood", "magic"}},
         BadInput{"MalformedSeed", {"scaling", "--policy", "cone", "--y0", "10", "--seed", "-1"}},
         BadInput{"UnwritableJson", {"scaling", "--policy", "cone", "--y0", "10", "--json", "/nonexistent/dir/f.json"}},
+        BadInput{"AxisTheWorldLacks", {"scaling", "--policy", "infotaxis", "--model", "isotropic", "--y0", "1,2"}},
+        BadInput{"UnknownAxis", {"scaling", "--policy", "cone", "--vary", "colour", "--y0", "1,2"}},
+        BadInput{"StartBesideTheAxis", {"scaling", "--policy", "cone", "--start", "0,4", "--y0", "10,20"}},
+        BadInput{"OptionOfAnotherWorld", {"scaling", "--policy", "cone", "--y0", "10,20", "--lambda", "2"}},
+        BadInput{"ExactOffTheLattice",
+                 {"scaling", "--policy", "cone", "--model", "isotropic", "--vary", "lambda", "--y0", "1,2", "--exact"}},
         BadInput{"ReproduceMalformedThreads", {"reproduce", "--quick", "--out", "DIR", "--threads", "two"}},
         BadInput{"ReproduceMalformedSeed", {"reproduce", "--quick", "--out", "DIR", "--seed", "1.5"}},
         BadInput{"ReproduceUnwritableOut", {"reproduce", "--quick", "--out", "/proc/olfsearch-cannot-be-here"}},
