@@ -116,21 +116,6 @@ py::dict report_to_python(const stats::Report& report) {
   return out;
 }
 
-// The store, opened (and so checked) before any episode runs, as the CLI's --db.
-std::unique_ptr<run::ResultsStore> open_store(const py::object& db) {
-  if (db.is_none()) return nullptr;
-  const std::string path = py::str(db);
-  return std::make_unique<run::ResultsStore>(path, run::ResultsStore::Access::read_write);
-}
-
-void record(run::ResultsStore* store, const std::string& command, const std::string& call,
-            const std::vector<stats::Report>& reports) {
-  if (!store) return;
-  std::vector<eval::Evaluation> runs;
-  for (const stats::Report& r : reports) runs.push_back(r.evaluation);
-  store->record(run::describe_experiment(command, call), runs);
-}
-
 // The runner's store errors as the store's own (olfsearch.ResultsStoreError, an OSError),
 // as ResultsStore raises them; its checkpoint errors stay RuntimeError.
 template <class F>
@@ -226,13 +211,29 @@ py::dict scaling(const py::object& policy_object, const std::vector<int>& y0, in
   }
   s.validate();
   const eval::EvaluatorOptions evaluator = batch.evaluator(*policy);
-  const auto store = open_store(batch.db);
-  const reproduce::ScalingResult result =
-      run_library(*policy, [&] { return reproduce::scaling_study(s, *policy, evaluator); });
-  std::vector<stats::Report> reports;
-  for (const reproduce::ScalingPoint& p : result.points) reports.push_back(p.report);
-  record(store.get(), "scaling", "olfsearch.scaling(" + std::string(py::repr(policy_object)) + ")",
-         reports);
+  // Every y0's run is planned (and its scenario checked) before the runner opens its files.
+  std::vector<eval::RunConfig> planned;
+  for (std::size_t i = 0; i < s.y0.size(); ++i) {
+    planned.push_back(run::planned_run(reproduce::scaling_scenario(s, s.y0[i]), *policy, s.episodes_at(i), evaluator.seed));
+  }
+  const std::string call = "olfsearch.scaling(" + std::string(py::repr(policy_object)) + ", " +
+                           std::string(py::repr(py::cast(y0))) + ", x0=" + std::to_string(x0) +
+                           ", episodes=" + std::to_string(batch.episodes) + ", seed=" + std::to_string(batch.seed) + ")";
+  const auto runner = store_errors_as_results_store_error([&] {
+    return std::make_unique<run::BatchRunner>(run::BatchRequest{.command = "scaling",
+                                                                .job = {{"runs", planned}},
+                                                                .checkpoint = optional_path(batch.checkpoint),
+                                                                .store = optional_path(batch.db),
+                                                                .command_line = call});
+  });
+  const reproduce::ScalingResult result = run_library(*policy, [&] {
+    return reproduce::scaling_study(s, *policy, evaluator, {},
+                                    [&](const eval::Scenario& scenario, const policies::Policy& p,
+                                        std::uint64_t episodes, const eval::EvaluatorOptions& e) {
+                                      return runner->evaluate(scenario, p, episodes, e);
+                                    });
+  });
+  store_errors_as_results_store_error([&] { return runner->record(); });
   py::dict out = to_python(reproduce::to_json(result));
   py::list runs = out["runs"];
   for (std::size_t i = 0; i < result.points.size(); ++i) {
@@ -289,8 +290,35 @@ py::dict tune(const py::object& policy_object, const py::object& params,
   t.seed = evaluator.seed;
   t.threads = evaluator.threads;
   t.validate(*policy);
+  // The same request makes the same runs (the next point depends only on the last's
+  // episodes), so its checkpoint resumes the search, as the CLI's.
+  std::vector<std::string> ranges;
+  for (const tune::ParameterRange& r : t.ranges) ranges.push_back(tune::to_string(r));
+  const nlohmann::json job = {{"policy", policies::to_spec(*policy)},
+                              {"params", ranges},
+                              {"algorithm", algorithm},
+                              {"max_evaluations", t.max_evaluations},
+                              {"objective", objective},
+                              {"max_miss", t.max_miss},
+                              {"cap_on", cap_on},
+                              {"episodes", t.episodes},
+                              {"fresh_episodes", t.resolved_fresh_episodes()},
+                              {"restarts", t.restarts},
+                              {"seed", t.seed},
+                              {"scenario", scenario.to_json()}};
+  const std::string call = "olfsearch.tune(" + std::string(py::repr(policy_object)) + ", " +
+                           std::string(py::repr(params)) + ", episodes=" + std::to_string(batch.episodes) +
+                           ", seed=" + std::to_string(batch.seed) + ")";
+  const auto runner = store_errors_as_results_store_error([&] {
+    return std::make_unique<run::BatchRunner>(run::BatchRequest{.command = "tune",
+                                                                .job = job,
+                                                                .checkpoint = optional_path(batch.checkpoint),
+                                                                .store = optional_path(batch.db),
+                                                                .command_line = call});
+  });
   const tune::TuneResult result =
-      run_library(*policy, [&] { return tune::tune(scenario, *policy, t); });
+      run_library(*policy, [&] { return tune::tune(scenario, *policy, t, *runner); });
+  store_errors_as_results_store_error([&] { return runner->record(); });
   if (result.failed()) throw std::runtime_error("the search stopped: " + result.error);
   return to_python(tune::to_json(result));
 }
@@ -334,35 +362,36 @@ void bind_evaluation(py::module_& m) {
       "scaling",
       [](const py::object& policy, const std::vector<int>& y0, int x0, std::uint64_t episodes,
          std::uint64_t seed, unsigned threads, long max_steps, const std::string& likelihood,
-         const py::object& wind, const py::object& db) {
-        return scaling(policy, y0, x0, {episodes, seed, threads, py::str("auto"), db}, max_steps,
+         const py::object& wind, const py::object& db, const py::object& checkpoint) {
+        return scaling(policy, y0, x0, {episodes, seed, threads, py::str("auto"), db, checkpoint}, max_steps,
                        likelihood, wind);
       },
       py::arg("policy"), py::arg("y0"), py::kw_only(), py::arg("x0") = 0,
       py::arg("episodes") = 1000, py::arg("seed") = 1, py::arg("threads") = 0,
       py::arg("max_steps") = eval::kDefaultMaxSteps, py::arg("likelihood") = "gauss",
-      py::arg("wind") = py::none(), py::arg("db") = py::none(),
+      py::arg("wind") = py::none(), py::arg("db") = py::none(), py::arg("checkpoint") = py::none(),
       "One policy at every y0 and power-law fits of its typical search time, as `olfsearch "
-      "scaling`.");
+      "scaling`; db and checkpoint as evaluate's.");
   m.def(
       "tune",
       [](const py::object& policy, const py::object& params, const py::object& scenario,
          std::uint64_t episodes, std::uint64_t seed, unsigned threads, const std::string& algorithm,
          int max_evals, const std::string& objective, const py::object& max_miss,
-         const std::string& cap_on, std::uint64_t fresh_episodes, bool restarts,
-         const std::string& world, const py::kwargs& options) {
+         const std::string& cap_on, std::uint64_t fresh_episodes, bool restarts, const py::object& db,
+         const py::object& checkpoint, const std::string& world, const py::kwargs& options) {
         return tune(policy, params, scenario,
-                    {episodes, seed, threads, py::str("auto"), py::none()}, algorithm, max_evals,
+                    {episodes, seed, threads, py::str("auto"), db, checkpoint}, algorithm, max_evals,
                     objective, max_miss, cap_on, fresh_episodes, restarts, world, options);
       },
       py::arg("policy"), py::arg("params"), py::arg("scenario") = py::none(), py::kw_only(),
       py::arg("episodes") = 1000, py::arg("seed") = 1, py::arg("threads") = 0,
       py::arg("algorithm") = "sbplx", py::arg("max_evals") = 50, py::arg("objective") = "mean",
       py::arg("max_miss") = py::none(), py::arg("cap_on") = "estimate",
-      py::arg("fresh_episodes") = 0, py::arg("restarts") = true, py::arg("world") = "lattice",
+      py::arg("fresh_episodes") = 0, py::arg("restarts") = true, py::arg("db") = py::none(),
+      py::arg("checkpoint") = py::none(), py::arg("world") = "lattice",
       "Tunes declared parameters with NLopt, as `olfsearch tune`: params {'p_c': (0.001, 0.1, "
       "'log')} or "
-      "['p_c=0.001:0.1:log']. Returns the CLI's tuning report.");
+      "['p_c=0.001:0.1:log']. Returns the CLI's tuning report; db and checkpoint as evaluate's.");
 }
 
 }  // namespace olfsearch::python

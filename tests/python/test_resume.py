@@ -71,3 +71,32 @@ def test_a_resumed_comparison_is_recorded_in_the_store_with_every_record(tmp_pat
     again = olfsearch.compare("passive,cone", checkpoint=str(checkpoint), db=db, **RUN)
     assert [columns(r) for r in again] == [columns(r) for r in reports]
     assert len(store.experiments()) == 1
+
+
+def test_a_scaling_study_resumed_from_a_partial_checkpoint_gives_the_uninterrupted_study(tmp_path):
+    study = dict(y0=[10, 20], episodes=150, seed=4)
+    full = tmp_path / "scaling.ckpt"
+    uninterrupted = olfsearch.scaling("pruned:p_c=0.05", checkpoint=str(full), **study)
+    cut(full, full, 60)  # inside the first y0's run
+    db = str(tmp_path / "results.sqlite")
+    resumed = olfsearch.scaling("pruned:p_c=0.05", checkpoint=str(full), db=db, **study)
+    for a, b in zip(resumed["runs"], uninterrupted["runs"]):
+        assert columns(a) == columns(b)
+    assert resumed["fit"] == uninterrupted["fit"]
+    (experiment,) = olfsearch.ResultsStore(db).experiments()
+    assert experiment["command"] == "scaling"
+
+
+def test_a_tuning_run_resumed_from_a_partial_checkpoint_ends_at_the_uninterrupted_point(tmp_path):
+    search = dict(start=(0, 12), episodes=60, seed=2, max_evals=4, fresh_episodes=60)
+    full = tmp_path / "tune.ckpt"
+    uninterrupted = olfsearch.tune("pruned", ["p_c=0.005:0.2:log"], checkpoint=str(full), **search)
+    lines = full.read_text().splitlines(keepends=True)
+    full.write_text("".join(lines[: len(lines) // 2]))  # killed part-way through the evaluations
+    db = str(tmp_path / "results.sqlite")
+    resumed = olfsearch.tune("pruned", ["p_c=0.005:0.2:log"], checkpoint=str(full), db=db, **search)
+    strip = lambda trace: [{k: v for k, v in p.items() if k != "wall_seconds"} for p in trace]
+    assert strip(resumed["trace"]) == strip(uninterrupted["trace"])
+    assert resumed["best"] == uninterrupted["best"]
+    (experiment,) = olfsearch.ResultsStore(db).experiments()
+    assert experiment["command"] == "tune"
