@@ -71,7 +71,7 @@ void run_likelihood(const LikelihoodOptions& o) {
     throw UsageError("likelihood measures --model filament, movie or isotropic, got '" + model + "'");
   }
   described.erase("max_steps");
-  for (const char* key : {"likelihood", "table", "isotropic_lambda", "isotropic_intensity"}) described.erase(key);
+  for (const char* key : {"likelihood", "table", "isotropic_lambda", "isotropic_intensity", "windy"}) described.erase(key);
 
   inference::LikelihoodTable table = inference::measure_likelihood(*world, m);
   table.scenario = described.dump();

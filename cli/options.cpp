@@ -216,11 +216,20 @@ eval::Scenario ScenarioOptions::scenario() const {
   if (model == "filament" || model == "movie") {
     refuse(lattice_flags, " (it belongs to --model lattice)");
     refuse(isotropic_flags, " (it belongs to --model isotropic)");
-    refuse(windy_flags, " (it belongs to --model windy)");
+    std::vector<const CLI::Option*> windy_only;
+    for (const CLI::Option* f : windy_flags) {
+      if (std::find(model_factor_flags.begin(), model_factor_flags.end(), f) == model_factor_flags.end()) {
+        windy_only.push_back(f);
+      }
+    }
+    refuse(windy_only, " (it belongs to --model windy)");
     if (model == "filament" && !stateful.movie.empty()) {
       throw UsageError("--movie does not apply to --model filament here (it is the input of --model movie)");
     }
     StatefulPlumeOptions o = stateful;
+    o.model_d_factor = model_d_factor;
+    o.model_v_factor = model_v_factor;
+    o.model_r_factor = model_r_factor;
     if (max_steps_flag != nullptr && max_steps_flag->count() > 0) o.max_steps = std::to_string(max_steps);
     return o.scenario(model);
   }
@@ -360,14 +369,16 @@ void add_scenario_options(CLI::App& command, ScenarioOptions& options) {
                          "Windy: refine the same physical search to this many cells per lambda (default: the "
                          "grid as given, lambda = 0.987 cells)"),
       command.add_option("--model-d-factor", options.model_d_factor,
-                         "Windy: the posterior's diffusivity D is the world's times this, in [0.001, 1000] "
-                         "(default 1: the exact model)"),
+                         "Windy, and --formula windy on filament/movie: the posterior's diffusivity D is the "
+                         "world's (the formula's) times this, in [0.001, 1000] (default 1: the exact model)"),
       command.add_option("--model-v-factor", options.model_v_factor,
-                         "Windy: the posterior's wind speed V is the world's times this, in [0.001, 1000] (default 1)"),
+                         "Windy, and --formula windy: the posterior's wind speed V times this, in [0.001, 1000] "
+                         "(default 1)"),
       command.add_option("--model-r-factor", options.model_r_factor,
-                         "Windy: the posterior's emission rate R is the world's times this, in [0.001, 1000] "
+                         "Windy, and --formula windy: the posterior's emission rate R times this, in [0.001, 1000] "
                          "(default 1)"),
   };
+  options.model_factor_flags.assign(options.windy_flags.end() - 3, options.windy_flags.end());
 }
 
 void add_batch_options(CLI::App& command, BatchOptions& options) {

@@ -84,6 +84,8 @@ struct ScenarioOptions {
   std::vector<const CLI::Option*> lattice_flags;
   std::vector<const CLI::Option*> isotropic_flags;
   std::vector<const CLI::Option*> windy_flags;
+  // --model-*-factor, among windy_flags, which also apply to --formula windy on filament and movie.
+  std::vector<const CLI::Option*> model_factor_flags;
 
   // The worlds whose plume has a state: --model filament, --model movie --movie FILE
   // (cli/stateful_options.hpp). Their step limit defaults to

@@ -112,8 +112,10 @@ void run_filament_movie(const PlumeOptions& o, std::ostream& out) {
     throw UsageError("--rows and --wind belong to the lattice plume; --model filament writes --movie FILE");
   }
   if (o.filament.movie.empty()) throw UsageError("--model filament here writes a movie: give --movie FILE");
-  if (!o.filament.table.empty() || !o.filament.iso_lambda.empty() || !o.filament.iso_intensity.empty()) {
-    throw UsageError("--table, --iso-lambda and --iso-intensity set a posterior; the plume command has none");
+  for (const CLI::Option* f : o.filament.posterior_flags) {
+    if (f != nullptr && f->count() > 0) {
+      throw UsageError(f->get_name() + " sets a posterior's likelihood; the plume command has none");
+    }
   }
   if (!o.profile_csv.empty() || !o.json.empty()) {
     throw UsageError("--profile-csv and --json write the lattice plume's profile; --model filament writes --movie FILE");

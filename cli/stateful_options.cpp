@@ -2,6 +2,7 @@
 #include "cli/stateful_options.hpp"
 
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "cli/command.hpp"
@@ -28,13 +29,57 @@ std::vector<double> reals(const std::string& text, const std::string& option, st
   return out;
 }
 
+double factor(const std::string& text, const char* option) {
+  if (text.empty()) return 1.0;
+  const double f = parse_real(text, option);
+  if (!(f >= eval::ModelFactors::kLowest && f <= eval::ModelFactors::kHighest)) {
+    throw UsageError(std::string(option) + " must lie in [0.001, 1000], got " + text);
+  }
+  return f;
+}
+
+eval::WindyFormula windy_formula_from(const StatefulPlumeOptions& o) {
+  eval::WindyFormula f;
+  const auto set = [](const std::string& text, const char* option, std::optional<double>& value) {
+    if (!text.empty()) value = positive(text, option);
+  };
+  set(o.windy_d, "--windy-d", f.diffusivity);
+  set(o.windy_v, "--windy-v", f.wind_speed);
+  set(o.windy_r, "--windy-r", f.emission);
+  set(o.windy_lifetime, "--windy-lifetime", f.lifetime);
+  set(o.windy_size, "--windy-size", f.agent_size);
+  f.factors.diffusivity = factor(o.model_d_factor, "--model-d-factor");
+  f.factors.wind_speed = factor(o.model_v_factor, "--model-v-factor");
+  f.factors.emission = factor(o.model_r_factor, "--model-r-factor");
+  return f;
+}
+
 void belief_from(const StatefulPlumeOptions& o, eval::BeliefChoice& b) {
+  const bool windy = o.formula == "windy";
+  if (!o.formula.empty() && !windy && o.formula != "isotropic") {
+    throw UsageError("--formula expects isotropic or windy, got '" + o.formula + "'");
+  }
+  const bool iso_set = !o.iso_lambda.empty() || !o.iso_intensity.empty();
+  const bool windy_set = !o.windy_d.empty() || !o.windy_v.empty() || !o.windy_r.empty() ||
+                         !o.windy_lifetime.empty() || !o.windy_size.empty();
+  const bool factors_set = !o.model_d_factor.empty() || !o.model_v_factor.empty() || !o.model_r_factor.empty();
   if (!o.table.empty()) {
-    if (!o.iso_lambda.empty() || !o.iso_intensity.empty()) {
-      throw UsageError("--iso-lambda and --iso-intensity set the isotropic formula; with --table the posterior "
+    if (iso_set || windy_set || factors_set || !o.formula.empty()) {
+      throw UsageError("--formula, --iso-*, --windy-* and --model-*-factor set a formula; with --table the posterior "
                        "uses the measured table instead");
     }
     b.table = o.table;
+    return;
+  }
+  if (windy && iso_set) {
+    throw UsageError("--iso-lambda and --iso-intensity set the isotropic formula, not --formula windy");
+  }
+  if (!windy && (windy_set || factors_set)) {
+    throw UsageError("--windy-* and --model-*-factor set the windy formula: add --formula windy");
+  }
+  if (windy) {
+    b.windy = windy_formula_from(o);
+    return;
   }
   if (!o.iso_lambda.empty()) b.isotropic_lambda = positive(o.iso_lambda, "--iso-lambda");
   if (!o.iso_intensity.empty()) b.isotropic_intensity = positive(o.iso_intensity, "--iso-intensity");
@@ -119,6 +164,26 @@ void add_stateful_plume_options(CLI::App& command, StatefulPlumeOptions& o, bool
       "Filament/movie without --table: L in cells of the isotropic formula, a wrong model (default 20)");
   const CLI::Option* intensity = command.add_option(
       "--iso-intensity", o.iso_intensity, "Filament/movie without --table: I of the isotropic formula (default 1)");
+  o.posterior_flags = {
+      table,
+      lambda,
+      intensity,
+      command.add_option("--formula", o.formula,
+                         "Filament/movie without --table: the posterior's formula, isotropic (default) or windy")
+          ->check(CLI::IsMember({"isotropic", "windy"})),
+      command.add_option("--windy-d", o.windy_d,
+                         "Filament/movie, --formula windy: diffusivity D, m^2/s (default: the world's transport)"),
+      command.add_option("--windy-v", o.windy_v,
+                         "Filament/movie, --formula windy: wind speed V, m/s (default: the world's mean wind)"),
+      command.add_option("--windy-r", o.windy_r,
+                         "Filament/movie, --formula windy: emission rate R, per s (default: the filament's release "
+                         "rate; a movie's calibrated at the start)"),
+      command.add_option("--windy-lifetime", o.windy_lifetime,
+                         "Filament/movie, --formula windy: particle lifetime tau, s (default: the puffs' lifetime; "
+                         "a movie's grid crossing time)"),
+      command.add_option("--windy-size", o.windy_size,
+                         "Filament/movie, --formula windy: searcher size a, m (default: half a cell)"),
+  };
   o.filament_flags = {
       command.add_option("--downwind", o.downwind, "Filament: start, m downwind of the source (default 2)"),
       command.add_option("--crosswind", o.crosswind, "Filament: start, m across the wind (default 0)"),
@@ -138,7 +203,8 @@ void add_stateful_plume_options(CLI::App& command, StatefulPlumeOptions& o, bool
   };
   // --movie is the movie world's input, and the filament's output in `olfsearch plume`.
   const CLI::Option* movie = command.add_option("--movie", o.movie, "Movie: the HDF5 file (plume/movie_file.hpp)");
-  o.flags = {threshold, table, lambda, intensity, movie};
+  o.flags = {threshold, movie};
+  o.flags.insert(o.flags.end(), o.posterior_flags.begin(), o.posterior_flags.end());
   o.flags.insert(o.flags.end(), o.filament_flags.begin(), o.filament_flags.end());
   o.flags.insert(o.flags.end(), o.movie_flags.begin(), o.movie_flags.end());
   if (with_max_steps) {

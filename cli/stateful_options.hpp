@@ -3,9 +3,12 @@
 // The options of the worlds whose plume has a state: `--model filament` (the puff plume
 // of plume/filament_params.hpp) and `--model movie --movie FILE` (a recorded movie), and
 // the likelihood their posterior uses: `--table FILE` (a table measured with `olfsearch
-// likelihood`) or, without it, the isotropic formula with --iso-lambda and
-// --iso-intensity, a model wrong on purpose. Numbers are parsed strictly, as in
-// cli/options.hpp.
+// likelihood`) or, without it, a formula wrong on purpose: `--formula isotropic` (the
+// default) with --iso-lambda and --iso-intensity, or `--formula windy` with --windy-d,
+// --windy-v, --windy-r, --windy-lifetime and --windy-size (eval/windy_formula.hpp; unset
+// ones take the world's values) and the model factors --model-d-factor, --model-v-factor
+// and --model-r-factor (registered with the windy model's options, handed over by
+// ScenarioOptions). Numbers are parsed strictly, as in cli/options.hpp.
 
 #include <string>
 #include <vector>
@@ -24,6 +27,16 @@ struct StatefulPlumeOptions {
   std::string table;
   std::string iso_lambda;
   std::string iso_intensity;
+  std::string formula;  // isotropic | windy; empty: isotropic (without --table)
+  std::string windy_d;
+  std::string windy_v;
+  std::string windy_r;
+  std::string windy_lifetime;
+  std::string windy_size;
+  // From ScenarioOptions (--model-*-factor); empty: 1.
+  std::string model_d_factor;
+  std::string model_v_factor;
+  std::string model_r_factor;
   // The filament plume's; empty: eval/filament_scenario.hpp's and plume/filament_params.hpp's defaults.
   std::string downwind;
   std::string crosswind;
@@ -44,6 +57,7 @@ struct StatefulPlumeOptions {
   std::vector<const CLI::Option*> flags;           // every option above
   std::vector<const CLI::Option*> filament_flags;  // those of the filament plume only
   std::vector<const CLI::Option*> movie_flags;     // those of the movie only
+  std::vector<const CLI::Option*> posterior_flags;  // those that set the likelihood
 
   // Validated values; throw UsageError or std::invalid_argument with the reason.
   eval::FilamentScenarioConfig filament_config() const;

@@ -8,6 +8,7 @@ olfsearch_module(eval
     isotropic_scenario.cpp
     windy_scenario.cpp
     arena_belief.cpp
+    windy_formula.cpp
     filament_scenario.cpp
     movie_scenario.cpp
     episode.cpp

@@ -39,6 +39,7 @@ class ArenaBelief final : public BeliefFactory {
 
 std::string BeliefChoice::name() const {
   if (measured()) return "measured table " + table;
+  if (windy) return windy->name();
   std::ostringstream os;
   os << "isotropic formula L " << isotropic_lambda << ", I " << isotropic_intensity;
   return os.str();
@@ -48,6 +49,9 @@ void BeliefChoice::write(nlohmann::json& config) const {
   if (measured()) {
     config["likelihood"] = "measured";
     config["table"] = table;
+  } else if (windy) {
+    config["likelihood"] = "windy";
+    config["windy"] = windy->to_json();
   } else {
     config["likelihood"] = "isotropic";
     config["isotropic_lambda"] = isotropic_lambda;
@@ -65,8 +69,10 @@ BeliefChoice BeliefChoice::read(const nlohmann::json& config) {
     } else if (kind == "isotropic") {
       c.isotropic_lambda = config.at("isotropic_lambda").get<double>();
       c.isotropic_intensity = config.at("isotropic_intensity").get<double>();
+    } else if (kind == "windy") {
+      c.windy = WindyFormula::from_json(config.at("windy"));
     } else {
-      throw std::invalid_argument("unknown likelihood '" + kind + "': measured or isotropic");
+      throw std::invalid_argument("unknown likelihood '" + kind + "': measured, isotropic or windy");
     }
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(std::string("scenario config: the likelihood's keys: ") + e.what());
@@ -75,7 +81,8 @@ BeliefChoice BeliefChoice::read(const nlohmann::json& config) {
 }
 
 std::shared_ptr<const inference::Likelihood> arena_likelihood(const BeliefChoice& choice,
-                                                              const inference::SiteBox& arena, int hit_levels) {
+                                                              const inference::SiteBox& arena, int hit_levels,
+                                                              const std::optional<WindyFrame>& frame) {
   if (choice.measured()) {
     const inference::LikelihoodTable table = inference::read_likelihood_table(choice.table);
     if (table.hit_levels != hit_levels) {
@@ -84,6 +91,12 @@ std::shared_ptr<const inference::Likelihood> arena_likelihood(const BeliefChoice
                                   std::to_string(hit_levels));
     }
     return inference::measured_likelihood(table, choice.name());
+  }
+  if (choice.windy) {
+    if (!frame) throw std::invalid_argument("the windy formula needs the world's cell, step and wind");
+    // Every offset e = source - searcher between two cells of the arena.
+    const inference::OffsetBox box{arena.lo - arena.hi, arena.hi - arena.lo};
+    return windy_formula_likelihood(*choice.windy, *frame, box, hit_levels);
   }
   plume::IsotropicParams p;
   p.dims = 2;
@@ -97,8 +110,9 @@ std::shared_ptr<const inference::Likelihood> arena_likelihood(const BeliefChoice
 }
 
 std::shared_ptr<const BeliefFactory> make_arena_belief(const BeliefChoice& choice, const inference::SiteBox& arena,
-                                                       int hit_levels) {
-  return std::make_shared<const ArenaBelief>(arena_likelihood(choice, arena, hit_levels), arena, choice.name());
+                                                       int hit_levels, const std::optional<WindyFrame>& frame) {
+  return std::make_shared<const ArenaBelief>(arena_likelihood(choice, arena, hit_levels, frame), arena,
+                                             choice.name());
 }
 
 }  // namespace olfsearch::eval

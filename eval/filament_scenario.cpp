@@ -119,11 +119,26 @@ std::shared_ptr<const plume::FilamentWorld> make_filament_world(const FilamentSc
   return std::make_shared<const plume::FilamentWorld>(config.plume, config.arena(), config.start());
 }
 
-Scenario make_filament_scenario(const FilamentScenarioConfig& config) {
+WindyDefaults filament_windy_defaults(const plume::FilamentParams& p) {
+  return {{.diffusivity = p.crosswind_diffusivity(),
+           .wind_speed = p.wind_speed,
+           .emission = p.release_rate,
+           .lifetime = p.puff_lifetime,
+           .agent_size = p.cell_size / 2.0},
+          "D and V the filament world's declared transport, R its release rate, tau its puffs' lifetime, a half "
+          "a cell"};
+}
+
+WindyFrame filament_windy_frame(const plume::FilamentParams& p) { return {p.cell_size, p.time_step(), {0, 1, 0}}; }
+
+Scenario make_filament_scenario(const FilamentScenarioConfig& given) {
   Scenario scenario;
-  auto world = make_filament_world(config);
+  auto world = make_filament_world(given);
+  FilamentScenarioConfig config = given;
+  if (config.belief.windy) config.belief.windy->resolve(filament_windy_defaults(config.plume));
   const plume::Arena a = world->arena();
-  scenario.belief = make_arena_belief(config.belief, {a.lo, a.hi}, config.plume.hit_levels);
+  scenario.belief =
+      make_arena_belief(config.belief, {a.lo, a.hi}, config.plume.hit_levels, filament_windy_frame(config.plume));
   scenario.max_steps = config.max_steps;
   scenario.config = to_json(config);
   scenario.config.erase("max_steps");  // Scenario::to_json() adds the scenario's own

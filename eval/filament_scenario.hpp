@@ -44,6 +44,14 @@ FilamentScenarioConfig filament_scenario_config(const nlohmann::json& config);
 // Throws std::invalid_argument as validate(), plume::FilamentWorld and the belief do.
 Scenario make_filament_scenario(const FilamentScenarioConfig& config);
 
+// The windy formula's defaults on this plume (eval/windy_formula.hpp): D and V the
+// transport the world declares (plume::FilamentParams::crosswind_diffusivity() and the
+// mean wind), R the puffs' release rate, tau their lifetime, a half a cell (the windy
+// benchmark's dx / a = 2; the searcher is a point here).
+WindyDefaults filament_windy_defaults(const plume::FilamentParams& plume);
+// The grid and clock of the plume: the cell, the step cell / ground speed, the wind +y.
+WindyFrame filament_windy_frame(const plume::FilamentParams& plume);
+
 // The world alone (no belief: what a likelihood is measured from).
 std::shared_ptr<const plume::FilamentWorld> make_filament_world(const FilamentScenarioConfig& config);
 

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "eval/movie_scenario.hpp"
 
+#include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "plume/movie_file.hpp"
 #include "plume/world.hpp"
@@ -64,13 +66,64 @@ std::shared_ptr<const plume::MovieWorld> make_movie_world(const MovieScenarioCon
                                                    config.start);
 }
 
-Scenario make_movie_scenario(const MovieScenarioConfig& config) {
+WindyFrame movie_windy_frame(const plume::MovieWorld& world) {
+  if (!world.wind()) {
+    throw std::invalid_argument("the windy formula needs a mean wind, and the movie declares none (mean_wind 0)");
+  }
+  const plume::Movie& m = world.movie();
+  return {m.grid_spacing, m.frame_interval, *world.wind()};
+}
+
+WindyDefaults movie_windy_defaults(const plume::MovieWorld& world, const WindyFormula& formula) {
+  const WindyFrame frame = movie_windy_frame(world);
+  const plume::Movie& m = world.movie();
+  const double dx = m.grid_spacing;
+  const double dt = m.frame_interval;
+  WindyFormula f = formula;
+  const auto transport = world.transport();
+  if ((!f.diffusivity || !f.wind_speed) && !transport) {
+    throw std::invalid_argument("the movie's frames give no transport (no row downwind of the source holds odor in two "
+                                "cells): give the windy formula's --windy-d and --windy-v");
+  }
+  if (!f.diffusivity) f.diffusivity = transport->diffusivity * dx * dx / dt;
+  if (!f.wind_speed) f.wind_speed = transport->wind_speed * dx / dt;
+  const int along = frame.downwind.x != 0 ? m.columns : m.rows;
+  if (!f.lifetime) f.lifetime = along * dx / *f.wind_speed;
+  if (!f.agent_size) f.agent_size = dx / 2.0;
+  const double unit_r_hits = [&] {
+    WindyFormula unit = f;
+    unit.emission = 1.0;
+    unit.factors = {};
+    const plume::WindyParams p = unit.params(frame, world.hit_levels());
+    const plume::Offset d = world.start() - plume::Site{};  // searcher - source
+    const plume::Offset w = frame.downwind;
+    return plume::windy_mean_hits(p, {d.x * w.y + d.y * w.x, d.x * w.x + d.y * w.y, 0});
+  }();
+  int detecting = 0;
+  for (int frame_index = 0; frame_index < m.frames; ++frame_index) {
+    detecting += world.hits(frame_index, world.start() - plume::Site{}) > 0 ? 1 : 0;
+  }
+  const double p = (detecting + 0.5) / (m.frames + 1.0);
+  if (!f.emission) f.emission = -std::log1p(-p) / unit_r_hits;
+  return {{*f.diffusivity, *f.wind_speed, *f.emission, *f.lifetime, *f.agent_size},
+          "D and V the movie's transport measured from its frames, tau its grid's crossing time, a half a pixel, R "
+          "calibrated to its detection rate at the start (" +
+              std::to_string(detecting) + " of " + std::to_string(m.frames) + " frames)"};
+}
+
+Scenario make_movie_scenario(const MovieScenarioConfig& given) {
   Scenario scenario;
-  auto world = make_movie_world(config);
+  auto world = make_movie_world(given);
+  MovieScenarioConfig config = given;
+  std::optional<WindyFrame> frame;
+  if (config.belief.windy) {
+    frame = movie_windy_frame(*world);
+    config.belief.windy->resolve(movie_windy_defaults(*world, *config.belief.windy));
+  }
   const plume::Movie& m = world->movie();
   const inference::SiteBox arena{{-m.source[0], -m.source[1], 0},
                                  {m.columns - 1 - m.source[0], m.rows - 1 - m.source[1], 0}};
-  scenario.belief = make_arena_belief(config.belief, arena, config.hit_levels);
+  scenario.belief = make_arena_belief(config.belief, arena, config.hit_levels, frame);
   scenario.max_steps = config.max_steps;
   scenario.config = to_json(config);
   scenario.config.erase("max_steps");

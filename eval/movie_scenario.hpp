@@ -34,6 +34,20 @@ struct MovieScenarioConfig {
 nlohmann::json to_json(const MovieScenarioConfig& config);
 MovieScenarioConfig movie_scenario_config(const nlohmann::json& config);
 
+// The windy formula's defaults on a movie (eval/windy_formula.hpp), for the values
+// `formula` leaves unset: D and V the transport measured from its frames
+// (plume/movie_transport.hpp) in m^2/s and m/s, tau the time the mean wind takes to cross
+// the grid along the wind (the odor the movie shows lived at least that long), a half a
+// pixel, and R calibrated at the start: the R at which the formula (with the other values
+// as resolved, before the model factors) detects at the start with the movie's
+// probability there, (n + 1/2) / (N + 1) for n of its N frames detecting. Throws
+// std::invalid_argument when the movie has no wind, or no transport and `formula` does
+// not set D and V.
+WindyDefaults movie_windy_defaults(const plume::MovieWorld& world, const WindyFormula& formula);
+// One pixel, one frame, the dominant axis of the mean wind; throws std::invalid_argument
+// for a movie without wind.
+WindyFrame movie_windy_frame(const plume::MovieWorld& world);
+
 // Reads the movie; throws std::invalid_argument for a missing or malformed file and as
 // plume::MovieWorld and the belief do.
 std::shared_ptr<const plume::MovieWorld> make_movie_world(const MovieScenarioConfig& config);

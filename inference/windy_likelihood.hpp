@@ -11,6 +11,7 @@
 // hold the top level and are never used.
 
 #include <memory>
+#include <string>
 
 #include "inference/likelihood.hpp"
 #include "inference/posterior.hpp"
@@ -22,6 +23,14 @@ namespace olfsearch::inference {
 
 // Resolves the params; throws std::invalid_argument for invalid ones.
 std::shared_ptr<const Likelihood> make_windy_likelihood(const plume::WindyParams& params);
+
+// The same law over another box of offsets and with the wind along `downwind` (a unit
+// step along x or y) instead of +y, named `name`: what a world that is not the windy
+// model uses as a knowingly wrong likelihood (eval/windy_formula.hpp). The params' grid
+// and start are not read. Throws std::invalid_argument for invalid params or a downwind
+// that is not a unit axis step.
+std::shared_ptr<const Likelihood> make_windy_likelihood(const plume::WindyParams& params, OffsetBox box,
+                                                        plume::Offset downwind, std::string name);
 
 // The grid's cells as a box of candidate sources: x 0 .. W - 1, y 0 .. L - 1, z = 0.
 SiteBox windy_grid_box(const plume::WindyParams& params);

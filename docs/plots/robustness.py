@@ -3,7 +3,8 @@
 """The robustness figure of docs/turbulence.md: mean search time (found searches, with
 its 95% interval) and miss rate (with its exact 95% interval) of infotaxis, space-aware
 infotaxis and counterturning against the factor by which the posterior's D, V or R is
-wrong, from the JSON reports of docs/data/robustness/run_robustness.sh.
+wrong, from the JSON reports of docs/data/robustness/run_robustness.sh (the windy
+benchmark, or the filament plume with its WORLD argument).
 
 usage: robustness.py DIR OUT.png [--table]   (--table also prints the markdown table)
 """
@@ -24,9 +25,18 @@ def label(f):
     return f"{f:g}"
 
 
+def results(path):
+    """The reports of one JSON file: a list (compare) or one report (evaluate), bare or
+    under the provenance header's "results"."""
+    data = json.load(open(path))
+    if isinstance(data, dict) and "results" in data:
+        data = data["results"]
+    return data if isinstance(data, list) else [data]
+
+
 def reports(directory, kind, f):
-    out = {r["policy"]: r for r in json.load(open(f"{directory}/{kind}_{label(f)}.json"))}
-    out["counterturning"] = json.load(open(f"{directory}/{kind}_{label(f)}_counterturning.json"))
+    out = {r["policy"]: r for r in results(f"{directory}/{kind}_{label(f)}.json")}
+    out["counterturning"] = results(f"{directory}/{kind}_{label(f)}_counterturning.json")[0]
     return out
 
 
@@ -57,8 +67,15 @@ def main(directory, target, table=False):
     axes[1, 0].set_ylabel("miss rate")
     axes[0, 0].legend(fontsize=8)
     any_report = data[("d", 1)]["infotaxis"]
-    fig.suptitle(f"windy benchmark (R_bar {any_report['scenario']['r_bar']:g}), {any_report['episodes']} episodes "
-                 f"per point, censored at {any_report['max_steps']} steps; counterturning ignores R")
+    scenario = any_report["scenario"]
+    if scenario["world"] == "filament":
+        world = (f"filament plume, start {scenario['start_m'][1]:g} m downwind, posterior on the windy formula "
+                 f"(factor 1: D {scenario['windy']['D']:.3g} m^2/s, V {scenario['windy']['V']:g} m/s, "
+                 f"R {scenario['windy']['R']:g} /s)")
+    else:
+        world = f"windy benchmark (R_bar {scenario['r_bar']:g})"
+    fig.suptitle(f"{world}\n{any_report['episodes']} episodes per point, censored at {any_report['max_steps']} steps; "
+                 "counterturning ignores R")
     fig.tight_layout()
     fig.savefig(target, dpi=110)
     if table:

@@ -98,6 +98,25 @@ TEST(CommandLine, RefusesModelFactorsOutsideTheirRangeOrOutsideTheWindyModel) {
   expect_refused("evaluate --policy cone --start 0,50 --model-d-factor 2", "--model-d-factor does not apply");
 }
 
+// The windy formula of the filament plume and movies (--formula windy): its values must be
+// positive, its options go with it alone, and a searcher as large as the plume's decay
+// length is refused by the 2d kernel.
+TEST(CommandLine, RefusesInconsistentSettingsOfTheWindyFormula) {
+  const std::string f = "evaluate --model filament --policy infotaxis --episodes 1 ";
+  expect_refused(f + "--formula windy --windy-d 0", "--windy-d must be positive");
+  expect_refused(f + "--formula windy --windy-v -1", "--windy-v must be positive");
+  expect_refused(f + "--formula windy --windy-r x", "--windy-r");
+  expect_refused(f + "--windy-d 0.2", "add --formula windy");
+  expect_refused(f + "--model-r-factor 2", "add --formula windy");
+  expect_refused(f + "--formula windy --iso-lambda 3", "not --formula windy");
+  expect_refused(f + "--formula windy --table t.txt", "with --table the posterior uses the measured table");
+  expect_refused(f + "--formula windy --model-d-factor 0", "--model-d-factor must lie in");
+  expect_refused(f + "--formula windy --windy-size 10", "lambda > a");
+  expect_refused(f + "--formula gusty", "--formula");
+  expect_refused(f + "--formula windy --v-bar 2", "--v-bar does not apply to --model filament");
+  expect_refused("evaluate --model windy --policy infotaxis --formula windy", "--formula does not apply to --model windy");
+}
+
 TEST(CommandLine, EvaluateWritesAJsonReportWithEveryKeyAndOneCsvRowPerEpisode) {
   const ScratchDir dir;
   const std::string json = (dir / "evaluate.json").string();

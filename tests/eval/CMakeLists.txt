@@ -14,6 +14,8 @@ olfsearch_test(eval_local_exponent_test SOURCES local_exponent_test.cpp DEPENDS 
 olfsearch_test(eval_windy_scenario_test SOURCES windy_scenario_test.cpp DEPENDS olfsearch::eval)
 # The worlds whose plume has a state (filaments, movies) as scenarios.
 olfsearch_test(eval_filament_scenario_test SOURCES filament_scenario_test.cpp DEPENDS olfsearch::eval)
+# The windy formula as their knowingly wrong likelihood.
+olfsearch_test(eval_windy_formula_test SOURCES windy_formula_test.cpp DEPENDS olfsearch::eval)
 olfsearch_test(eval_progress_test SOURCES progress_test.cpp DEPENDS olfsearch::eval)
 # The Bayes-consistent lattice protocol: the source drawn from the policy's own prior.
 olfsearch_test(eval_prior_source_world_test SOURCES prior_source_world_test.cpp DEPENDS olfsearch::stats)

@@ -97,18 +97,20 @@ TEST(MovieScenario, GivesTheSameRecordsWithOneAndTwoThreads) {
   EXPECT_EQ(movie_scenario_config(s.to_json()).movie, c.movie);
 }
 
-TEST(FilamentScenario, EveryPosteriorPolicyRunsWithTheMeasuredTableAndWithTheIsotropicFormula) {
+TEST(FilamentScenario, EveryPosteriorPolicyRunsWithTheMeasuredTableAndWithTheIsotropicAndWindyFormulas) {
   FilamentScenarioConfig measured = small();
   measured.max_steps = 40;
   measured.belief.table = measured_table(measured);
   FilamentScenarioConfig formula = small();
   formula.max_steps = 40;
+  FilamentScenarioConfig windy = formula;
+  windy.belief.windy = WindyFormula{};
   const policies::Registry registry = policies::builtin_registry();
   int posterior_policies = 0;
-  for (const FilamentScenarioConfig& c : {measured, formula}) {
+  for (const FilamentScenarioConfig& c : {measured, formula, windy}) {
     const Scenario s = make_filament_scenario(c);
-    EXPECT_NE(s.belief->describe().find(c.belief.measured() ? "measured table" : "isotropic formula"),
-              std::string::npos);
+    const char* kind = c.belief.measured() ? "measured table" : c.belief.windy ? "windy formula" : "isotropic formula";
+    EXPECT_NE(s.belief->describe().find(kind), std::string::npos) << s.belief->describe();
     for (const std::string& name : registry.names()) {
       const auto policy = registry.create(name);
       if (policy->needs() != policies::BeliefNeed::posterior) continue;
@@ -122,7 +124,36 @@ TEST(FilamentScenario, EveryPosteriorPolicyRunsWithTheMeasuredTableAndWithTheIso
       }
     }
   }
-  EXPECT_GE(posterior_policies, 10);
+  EXPECT_GE(posterior_policies, 15);
+}
+
+// A movie's posterior on the windy formula at its measured transport and calibrated R.
+TEST(MovieScenario, EveryPosteriorPolicyRunsWithTheWindyFormula) {
+  const FilamentScenarioConfig f = small();
+  plume::Rng rng(2);
+  const auto path = scratch("windy_movie.h5");
+  plume::write_movie(plume::record_filament_movie(f.plume, f.arena(), 300, rng), path.string());
+  MovieScenarioConfig c;
+  c.movie = path.string();
+  c.start = {0, 20, 0};
+  c.max_steps = 40;
+  c.belief.windy = WindyFormula{};
+  const Scenario s = make_movie_scenario(c);
+  EXPECT_NE(s.belief->describe().find("windy formula"), std::string::npos) << s.belief->describe();
+  const policies::Registry registry = policies::builtin_registry();
+  int posterior_policies = 0;
+  for (const std::string& name : registry.names()) {
+    const auto policy = registry.create(name);
+    if (policy->needs() != policies::BeliefNeed::posterior) continue;
+    ++posterior_policies;
+    EvaluatorOptions o;
+    o.seed = 3;
+    o.threads = 1;
+    for (const EpisodeRecord& r : evaluate(s, *policy, 2, o).records) {
+      EXPECT_NE(r.status, EpisodeStatus::error) << name << ": " << r.error;
+    }
+  }
+  EXPECT_GE(posterior_policies, 5);
 }
 
 }  // namespace
