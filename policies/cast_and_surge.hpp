@@ -30,7 +30,7 @@ class CastAndSurgePolicy final : public Policy {
 
   std::string name() const override { return std::string(kName); }
   BeliefNeed needs() const override { return BeliefNeed::contact; }
-  WorldNeeds world_needs() const override { return {.wind = true}; }
+  WorldNeeds world_needs() const override { return {.wind = true, .transport = true}; }
   void reset(const EpisodeStart& start) override;
   Decision act(const Knowledge& k) override;
   std::unique_ptr<Policy> clone() const override { return std::make_unique<CastAndSurgePolicy>(*this); }

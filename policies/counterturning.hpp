@@ -43,7 +43,7 @@ class CounterturningPolicy final : public Policy {
 
   std::string name() const override { return std::string(kName); }
   BeliefNeed needs() const override { return BeliefNeed::contact; }
-  WorldNeeds world_needs() const override { return {.wind = true}; }
+  WorldNeeds world_needs() const override { return {.wind = true, .transport = true}; }
   // Throws std::invalid_argument for a world without a wind (policies/wind_frame.hpp).
   void reset(const EpisodeStart& start) override;
   // Throws std::logic_error before reset().

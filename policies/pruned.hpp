@@ -43,7 +43,7 @@ class PrunedPolicy final : public Policy {
 
   std::string name() const override { return std::string(kName); }
   BeliefNeed needs() const override { return BeliefNeed::contact; }
-  WorldNeeds world_needs() const override { return {.wind = true}; }
+  WorldNeeds world_needs() const override { return {.wind = true, .transport = true}; }
   // Reads D (and the drift) from the lattice plume; throws std::invalid_argument elsewhere.
   void reset(const EpisodeStart& start) override;
   Decision act(const Knowledge& k) override;

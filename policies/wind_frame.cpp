@@ -26,8 +26,12 @@ WindFrame require_wind(const plume::World* world, std::string_view policy) {
   if (world == nullptr) throw std::invalid_argument(who + " was started without a world");
   const auto wind = world->wind();
   const auto transport = world->transport();
-  if (!wind || !transport) {
+  if (!wind) {
     throw std::invalid_argument(who + " steers by the mean wind, which world '" + world->name() + "' does not have");
+  }
+  if (!transport) {
+    throw std::invalid_argument(who + " scales its sweeps by the plume's transport (D, V), which world '" +
+                                world->name() + "' does not declare");
   }
   const plume::Offset w = *wind;
   if (w.z != 0 || std::abs(w.x) + std::abs(w.y) != 1) {

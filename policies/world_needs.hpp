@@ -17,6 +17,9 @@ struct WorldNeeds {
   bool lattice_plume = false;
   // A mean wind (plume::World::wind()).
   bool wind = false;
+  // The mean flow's transport, D and V (plume::World::transport()), read at run time by
+  // the policies that scale their sweeps by the plume's width.
+  bool transport = false;
   // A searcher free to move downwind: the distance to a source it has passed means
   // something there, and nothing on the lattice, whose searcher never returns.
   bool downwind_moves = false;

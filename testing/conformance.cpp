@@ -7,6 +7,7 @@
 #include "eval/episode.hpp"
 #include "eval/evaluator.hpp"
 #include "eval/scenario.hpp"
+#include "policies/world_needs.hpp"
 
 namespace olfsearch::conformance {
 
@@ -48,6 +49,35 @@ ClauseResult clause(std::string name, Check check) {
 }
 
 }  // namespace
+
+ClauseResult check_refuses_exactly_the_worlds_it_declares(const policies::Registry& registry, const std::string& spec,
+                                                          const eval::Scenario& scenario) {
+  return clause("refuses a world exactly when its declared needs say it cannot run there", [&](auto& failures) {
+    auto policy = registry.create(spec);
+    const policies::WorldNeeds needs = policy->world_needs();
+    const bool declared = policies::can_run_in(needs, *scenario.world);
+    const std::string where = "world '" + scenario.world->name() + "' (needs: " + policies::describe(needs) + ")";
+    try {
+      const eval::Evaluator evaluator(scenario, *policy);
+      if (!declared) {
+        failures.push_back("accepted " + where);
+        return;
+      }
+    } catch (const std::invalid_argument& e) {
+      if (declared) failures.push_back("refused " + where + ": " + e.what());
+      if (std::string(e.what()).find(policy->name()) == std::string::npos) {
+        failures.push_back("the refusal does not name the policy: " + std::string(e.what()));
+      }
+      return;
+    }
+    for (std::uint64_t i = 0; i < 2; ++i) {
+      const eval::EpisodeRecord r = eval::run_episode(scenario, *policy, 1, i);
+      if (r.status == eval::EpisodeStatus::error) {
+        failures.push_back("episode " + std::to_string(i) + " in " + where + " ended in an error: " + r.error);
+      }
+    }
+  });
+}
 
 ClauseResult check_legal_lattice_moves(const policies::Registry& registry, const std::string& spec) {
   return clause("makes only lattice moves (never downwind) and no episode ends in an error", [&](auto& failures) {

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "eval/scenario.hpp"
 #include "policies/registry.hpp"
 
 namespace olfsearch::conformance {
@@ -41,7 +42,15 @@ ClauseResult check_same_seed_same_trajectory(const policies::Registry& registry,
 // 40 episodes of seed 3 from (2,10) give the same records on 1 and on 2 threads.
 ClauseResult check_same_records_whatever_the_threads(const policies::Registry& registry, const std::string& spec);
 
-// All four, in that order.
+// The policy refuses `scenario`'s world (building its evaluator throws
+// std::invalid_argument naming the policy) exactly when its declared WorldNeeds
+// (policies/world_needs.hpp: the lattice plume, a wind, the transport D and V, downwind
+// moves) say it cannot run there; where it runs, episodes 0 and 1 of seed 1 end without
+// an error. Any world: the lattice, the Poisson worlds, the stateful ones, a project's own.
+ClauseResult check_refuses_exactly_the_worlds_it_declares(const policies::Registry& registry, const std::string& spec,
+                                                          const eval::Scenario& scenario);
+
+// All four lattice clauses above, in that order.
 std::vector<ClauseResult> check_lattice_conformance(const policies::Registry& registry, const std::string& spec);
 
 }  // namespace olfsearch::conformance

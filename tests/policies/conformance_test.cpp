@@ -20,6 +20,7 @@
 
 #include "eval/episode.hpp"
 #include "eval/evaluator.hpp"
+#include "eval/filament_scenario.hpp"
 #include "eval/isotropic_scenario.hpp"
 #include "eval/windy_scenario.hpp"
 #include "eval/scenario.hpp"
@@ -56,6 +57,39 @@ eval::Scenario windy(long max_steps) {
   config.max_steps = max_steps;
   return eval::make_windy_scenario(config);
 }
+
+// The filament plume on a small arena, its posterior on the windy formula at the world's
+// own D, V and R (eval/windy_formula.hpp).
+eval::Scenario filament(long max_steps) {
+  eval::FilamentScenarioConfig config;
+  config.arena_half_width = 1.0;
+  config.arena_upwind = 0.3;
+  config.arena_downwind = 2.0;
+  config.start_downwind = 1.0;
+  config.belief.windy = eval::WindyFormula{};
+  config.max_steps = max_steps;
+  return eval::make_filament_scenario(config);
+}
+
+// The windy world with its wind but without its transport: what a world that declares a
+// mean wind and no D, V looks like to the policies (the transport need of policies/world_needs.hpp).
+class WithoutTransport final : public plume::World {
+ public:
+  explicit WithoutTransport(std::shared_ptr<const plume::World> world) : world_(std::move(world)) {}
+  std::string name() const override { return "windy-without-transport"; }
+  int dimensions() const override { return world_->dimensions(); }
+  std::optional<plume::Offset> wind() const override { return world_->wind(); }
+  std::span<const plume::Move> moves() const override { return world_->moves(); }
+  plume::Site apply(plume::Site from, plume::Move m) const override { return world_->apply(from, m); }
+  plume::Start first_contact(plume::Rng& rng) const override { return world_->first_contact(rng); }
+  plume::Observation observe(plume::Site source, plume::Site searcher, plume::Rng& rng) const override {
+    return world_->observe(source, searcher, rng);
+  }
+  bool contains(plume::Site s) const override { return world_->contains(s); }
+
+ private:
+  std::shared_ptr<const plume::World> world_;
+};
 
 void expect_same(const eval::Trajectory& a, const eval::Trajectory& b) {
   EXPECT_EQ(a.source, b.source);
@@ -95,6 +129,40 @@ TEST_P(PolicyConformance, RefusesExactlyTheWorldsItDeclares) {
   check(lattice({0, 8}, 100), runs_on_lattice());
   check(isotropic(2, 1.0, 0, 100), runs_on_isotropic());
   check(windy(100), runs_on_windy());
+}
+
+// The same contract as an outside project runs it (testing/conformance.hpp), on every kind
+// of world: a wind and a transport (the filament plume with the windy formula), a wind
+// without a transport, and the worlds above.
+TEST_P(PolicyConformance, RefusesExactlyTheWorldsItsDeclaredNeedsExclude) {
+  eval::Scenario bare = windy(60);
+  bare.world = std::make_shared<const WithoutTransport>(bare.world);
+  for (const eval::Scenario& scenario : {lattice({0, 8}, 60), isotropic(2, 1.0, 0, 60), windy(60), filament(40), bare}) {
+    EXPECT_TRUE(conformance::holds(
+        conformance::check_refuses_exactly_the_worlds_it_declares(builtin_registry(), GetParam(), scenario)))
+        << scenario.world->name();
+  }
+}
+
+TEST(WorldNeeds, TheSweepingPoliciesDeclareTheTransportAndAWorldWithoutItRefusesThem) {
+  eval::Scenario bare = windy(60);
+  bare.world = std::make_shared<const WithoutTransport>(bare.world);
+  for (const std::string name : {"pruned", "counterturning", "cast-and-surge"}) {
+    const auto policy = builtin_registry().create(name);
+    EXPECT_TRUE(policy->world_needs().transport) << name;
+    EXPECT_TRUE(can_run_in(policy->world_needs(), *windy(60).world)) << name;
+    EXPECT_FALSE(can_run_in(policy->world_needs(), *bare.world)) << name;
+    EXPECT_NE(describe(policy->world_needs()).find("transport"), std::string::npos);
+    try {
+      eval::Evaluator(bare, *policy);
+      ADD_FAILURE() << name << " accepted a world without a transport";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("transport"), std::string::npos) << e.what();
+    }
+  }
+  // The cone steers by the wind alone.
+  EXPECT_FALSE(builtin_registry().create("cone")->world_needs().transport);
+  EXPECT_TRUE(can_run_in(builtin_registry().create("cone")->world_needs(), *bare.world));
 }
 
 TEST_P(PolicyConformance, MakesOnlyLegalWindyMovesAndNeverFails) {
