@@ -13,6 +13,9 @@
 #include <limits>
 #include <unistd.h>
 
+#include <boost/math/distributions/binomial.hpp>
+
+#include "eval/evaluator.hpp"
 #include "eval/filament_scenario.hpp"
 #include "eval/movie_scenario.hpp"
 #include "plume/filament_movie.hpp"
@@ -20,6 +23,7 @@
 #include "plume/isotropic_model.hpp"
 #include "plume/movie_file.hpp"
 #include "plume/movie_world.hpp"
+#include "policies/registry.hpp"
 
 namespace olfsearch::eval {
 namespace {
@@ -169,6 +173,38 @@ TEST(WindyFormula, AFilamentScenarioWithItIsWrittenWithItsResolvedValuesAndReadB
   EXPECT_TRUE(back.belief.windy->resolved());
   EXPECT_EQ(make_filament_scenario(back).belief->describe(), s.belief->describe());
   EXPECT_NE(s.belief->describe().find("windy formula"), std::string::npos) << s.belief->describe();
+}
+
+// The formula's wind points the posterior upwind: infotaxis on it finds the source of the
+// small arena from 1 m downwind, where the isotropic formula (no wind) mostly does not.
+TEST(WindyFormula, LetsInfotaxisFindTheFilamentSourceWhereTheIsotropicFormulaDoesNot) {
+  // Measured: 0 misses in 400 episodes (seed 1, at most 300 steps; the isotropic formula
+  // missed 98 of 100). The allowance is the one-sided Clopper-Pearson upper bound of 0 of
+  // 400 at level 1e-4, 1 - 1e-4^(1/400) = 0.0228; 40 episodes of seed 5 may miss at most
+  // the binomial quantile a policy missing at that rate exceeds with probability 1e-4.
+  constexpr std::uint64_t kEpisodes = 40;
+  const double allowance = 1.0 - std::pow(1e-4, 1.0 / 400.0);
+  const boost::math::binomial_distribution<> law(kEpisodes, allowance);
+  const double bound = boost::math::quantile(boost::math::complement(law, 1e-4));
+  FilamentScenarioConfig windy = small();
+  windy.max_steps = 300;
+  FilamentScenarioConfig isotropic = windy;
+  isotropic.belief.windy.reset();
+  const auto misses = [&](const FilamentScenarioConfig& c) {
+    EvaluatorOptions o;
+    o.seed = 5;
+    o.threads = 1;
+    std::uint64_t missed = 0;
+    const auto policy = policies::builtin_registry().create("infotaxis");
+    for (const EpisodeRecord& r : evaluate(make_filament_scenario(c), *policy, kEpisodes, o).records) {
+      EXPECT_NE(r.status, EpisodeStatus::error) << r.error;
+      missed += r.found() ? 0 : 1;
+    }
+    return static_cast<double>(missed);
+  };
+  EXPECT_LE(misses(windy), bound);
+  // The check can fail: the wrong-in-form formula misses far more than the bound allows.
+  EXPECT_GT(misses(isotropic), bound);
 }
 
 std::filesystem::path scratch(const std::string& name) {
