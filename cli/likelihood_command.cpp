@@ -32,6 +32,11 @@ inference::OffsetBox reachable(plume::Site lo, plume::Site hi) { return {plume::
 
 void run_likelihood(const LikelihoodOptions& o) {
   if (o.out.empty()) throw UsageError("likelihood needs --out FILE");
+  for (const CLI::Option* f : o.scenario.stateful.posterior_flags) {
+    if (f != nullptr && f->count() > 0) {
+      throw UsageError(f->get_name() + " sets a posterior's likelihood; the likelihood command measures one");
+    }
+  }
   inference::MeasureOptions m;
   m.episodes = parse_unsigned(o.episodes, "--episodes", 1);
   m.looks = static_cast<int>(parse_integer(o.looks, "--looks", 1, 1'000'000));

@@ -115,6 +115,8 @@ TEST(CommandLine, RefusesInconsistentSettingsOfTheWindyFormula) {
   expect_refused(f + "--formula gusty", "--formula");
   expect_refused(f + "--formula windy --v-bar 2", "--v-bar does not apply to --model filament");
   expect_refused("evaluate --model windy --policy infotaxis --formula windy", "--formula does not apply to --model windy");
+  expect_refused("likelihood --model filament --formula windy --out t.txt", "the likelihood command measures one");
+  expect_refused("plume --model filament --movie m.h5 --windy-d 0.1", "the plume command has none");
 }
 
 TEST(CommandLine, EvaluateWritesAJsonReportWithEveryKeyAndOneCsvRowPerEpisode) {
