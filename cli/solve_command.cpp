@@ -9,6 +9,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -18,6 +19,7 @@
 #include "solve/cassandra_export.hpp"
 #include "solve/offset_pomdp.hpp"
 #include "solve/solver.hpp"
+#include "solve/sweep_graph.hpp"
 
 namespace olfsearch::cli {
 
@@ -37,6 +39,7 @@ struct SolveCommandOptions {
   std::string time_limit = "600";
   std::string lower_points = "400";
   std::string target_gap = "0.0001";
+  std::string first_vectors = "blind";
 };
 
 double parse_cost(const std::string& text) {
@@ -94,7 +97,20 @@ void run_solve(const SolveCommandOptions& o) {
               << std::setprecision(6) << r.lower << ", " << r.upper << "], gap " << percent(r.upper, r.lower) << ", "
               << std::setprecision(3) << r.seconds << " s\n";
   };
-  const solve::SolveResult result = solve::solve_pomdp(pomdp, options, progress);
+  std::optional<solve::PolicyGraph> seed;
+  if (o.first_vectors != "blind") {
+    if (scenario.world->name() != "lattice") {
+      throw UsageError("--first-vectors " + o.first_vectors + " needs the lattice world (a sweep steers by its wind)");
+    }
+    seed = solve::sweep_policy_graph(pomdp, scenario, o.first_vectors);
+    std::cerr << "first vectors: the policy graph of " << seed->name << ", " << seed->size()
+              << " nodes, its cost from the first contact " << std::setprecision(6) << seed->start_value(pomdp) << "\n";
+  }
+  const solve::SolveResult result = solve::solve_pomdp(pomdp, options, progress, seed ? &*seed : nullptr);
+  if (seed) {
+    std::cerr << "seeded with " << result.first_vectors << " vectors (the blind plan and the graph's best at some belief): "
+              << "upper bound " << std::setprecision(6) << result.first_upper << " before the first iteration\n";
+  }
   if (result.resumed_at > 0) std::cerr << "resumed from iteration " << result.resumed_at << " of " << o.checkpoint << "\n";
   policies::write_solution(o.out, result.solution);
   std::cout << "optimal mean cost from the first contact in [" << std::setprecision(6) << result.solution.lower_bound
@@ -123,6 +139,10 @@ void add_solve_command(CLI::App& app) {
   command->add_option("--time-limit", o->time_limit, "Seconds of iterations at most")->capture_default_str();
   command->add_option("--lower-points", o->lower_points, "Beliefs that carry the lower bound")->capture_default_str();
   command->add_option("--target-gap", o->target_gap, "Stop at this relative gap between the bounds")->capture_default_str();
+  command->add_option("--first-vectors", o->first_vectors,
+                      "Lattice: Perseus's first vectors, the blind plan's, or also the cone's own policy graph")
+      ->check(CLI::IsMember({"blind", "cone"}))
+      ->capture_default_str();
   command->callback([o] { run_solve(*o); });
 }
 

@@ -4,6 +4,7 @@ olfsearch_module(solve
     belief_step.cpp
     alpha_set.cpp
     mdp_bounds.cpp
+    sweep_graph.cpp
     belief_collection.cpp
     perseus.cpp
     sawtooth.cpp

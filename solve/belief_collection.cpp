@@ -15,7 +15,7 @@ namespace {
 // Keeps the searches' streams apart from Perseus's, which use the same seed.
 constexpr std::uint64_t kCollectionStream = 0x636f6c6c656374ULL;
 
-enum class Heuristic { random, infotaxis, qmdp };
+enum class Heuristic { random, infotaxis, qmdp, guide };
 
 double entropy(const Mass& m) {
   double h = 0.0;
@@ -77,8 +77,13 @@ void CollectionOptions::validate() const {
   if (max_steps < 1) throw std::invalid_argument("a collecting search needs at least one step");
 }
 
-std::vector<Belief> collect_beliefs(const OffsetPomdp& pomdp, const Eigen::MatrixXd& qmdp, const CollectionOptions& options) {
+std::vector<Belief> collect_beliefs(const OffsetPomdp& pomdp, const Eigen::MatrixXd& qmdp, const CollectionOptions& options,
+                                    const PolicyGraph* guide) {
   options.validate();
+  if (guide != nullptr && guide->start_nodes.size() != pomdp.starts().size()) {
+    throw std::invalid_argument("the collection's guide has no node for every start belief");
+  }
+  const std::uint64_t heuristics = guide != nullptr ? 4 : 3;
   std::vector<Belief> out;
   std::vector<double> start_weights;
   for (const auto& s : pomdp.starts()) {
@@ -92,8 +97,10 @@ std::vector<Belief> collect_beliefs(const OffsetPomdp& pomdp, const Eigen::Matri
   for (std::uint64_t i = 0; out.size() < options.beliefs; ++i) {
     if (i > search_limit) break;  // every search ends at once: nothing more to collect
     plume::Rng rng = plume::stream_for(options.seed ^ kCollectionStream, i);
-    const auto heuristic = static_cast<Heuristic>(i % 3);
-    Belief b = pomdp.starts()[draw(start_weights, rng)].belief;
+    const auto heuristic = static_cast<Heuristic>(i % heuristics);
+    const std::size_t start = draw(start_weights, rng);
+    Belief b = pomdp.starts()[start].belief;
+    std::int32_t node = guide != nullptr ? guide->start_nodes[start] : 0;
     std::int32_t s = b.state[draw(b.p, rng)];
     for (std::size_t t = 0; t < options.max_steps && out.size() < options.beliefs; ++t) {
       int a = 0;
@@ -108,11 +115,15 @@ std::vector<Belief> collect_beliefs(const OffsetPomdp& pomdp, const Eigen::Matri
           a = rng.uniform() < 0.2 ? static_cast<int>(rng.below(static_cast<std::uint64_t>(pomdp.action_count())))
                                   : qmdp_move(b, qmdp);
           break;
+        case Heuristic::guide:
+          a = static_cast<int>(guide->actions[static_cast<std::size_t>(node)]);
+          break;
       }
       const std::int32_t n = pomdp.next(a, s);
       if (n < 0) break;  // found or stranded
       for (int k = 0; k < pomdp.outcome_count(); ++k) outcome_p[static_cast<std::size_t>(k)] = pomdp.outcome_probability(k)[n];
       const int k = static_cast<int>(draw(outcome_p, rng));
+      if (guide != nullptr) node = guide->successors[static_cast<std::size_t>(node)][static_cast<std::size_t>(k)];
       stepper.move(b, a);
       stepper.observe(k, observed);
       if (observed.empty()) break;  // cannot happen for an outcome drawn at the true state

@@ -9,8 +9,12 @@
 //              counting as zero entropy, computed on the offset belief
 //   qmdp       the QMDP move (solve/mdp_bounds.hpp), a random move with probability 0.2
 //
-// Search i uses policy i mod 3 and the random stream (seed, i); the true offset is drawn
-// from the start belief, the outcomes from the model. The start beliefs come first.
+//   guide      a policy graph's own moves (solve/sweep_graph.hpp), when one is given: the
+//              beliefs where its vectors, Perseus's first, are to be improved
+//
+// Search i uses policy i mod 3 (mod 4 with a guide) and the random stream (seed, i); the
+// true offset is drawn from the start belief, the outcomes from the model. The start
+// beliefs come first.
 
 #include <cstdint>
 #include <vector>
@@ -18,6 +22,7 @@
 #include <Eigen/Core>
 
 #include "solve/offset_pomdp.hpp"
+#include "solve/sweep_graph.hpp"
 
 namespace olfsearch::solve {
 
@@ -30,6 +35,8 @@ struct CollectionOptions {
 };
 
 // `qmdp`: S x A, qmdp_vectors().
-std::vector<Belief> collect_beliefs(const OffsetPomdp& pomdp, const Eigen::MatrixXd& qmdp, const CollectionOptions& options);
+// `guide`: null, or a graph whose start_nodes match the POMDP's start beliefs.
+std::vector<Belief> collect_beliefs(const OffsetPomdp& pomdp, const Eigen::MatrixXd& qmdp, const CollectionOptions& options,
+                                    const PolicyGraph* guide = nullptr);
 
 }  // namespace olfsearch::solve

@@ -144,7 +144,8 @@ OffsetPomdp isotropic_pomdp(const eval::Scenario& scenario, const plume::Isotrop
   Tables t = tables_for(box, moves, world, centre, lk);
   const OffsetPomdp shape(box, moves, t.next, t.outcomes, 0.0, {OffsetPomdp::StartBelief{1.0, {}, ""}}, "");
   for (const auto& [h, prior] : priors) {
-    starts.push_back({law[static_cast<std::size_t>(h)], shape.belief_from(prior, centre), "h0=" + std::to_string(h)});
+    starts.push_back({law[static_cast<std::size_t>(h)], shape.belief_from(prior, centre), "h0=" + std::to_string(h),
+                      plume::Observation::hit_count(h)});
   }
   return OffsetPomdp(box, moves, std::move(t.next), std::move(t.outcomes), 0.0, std::move(starts),
                      scenario.config.dump());
@@ -176,7 +177,7 @@ OffsetPomdp lattice_pomdp(const eval::Scenario& scenario, const PomdpOptions& op
   for (const auto& [dx, prior] : priors) {
     const double w = lk.probability(lk.outcome_index(plume::Observation::lattice_hit(dx)), plume::Site{} - r0);
     total += w;
-    starts.push_back({w, shape.belief_from(prior, r0), "dx0=" + std::to_string(dx)});
+    starts.push_back({w, shape.belief_from(prior, r0), "dx0=" + std::to_string(dx), plume::Observation::lattice_hit(dx)});
   }
   if (!(total > 0.0)) throw std::invalid_argument("the likelihood gives no first contact at " + plume::to_string(r0));
   for (auto& s : starts) s.weight /= total;

@@ -30,6 +30,7 @@
 #include "eval/scenario.hpp"
 #include "inference/likelihood.hpp"
 #include "inference/posterior.hpp"
+#include "plume/observation.hpp"
 #include "plume/site.hpp"
 
 namespace olfsearch::solve {
@@ -61,6 +62,7 @@ class OffsetPomdp {
     double weight = 0.0;  // the probability of this first contact
     Belief belief;
     std::string label;  // the contact, for people
+    plume::Observation contact;  // the first contact itself
   };
 
   // The parts of the model; validates their sizes.

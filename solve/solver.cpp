@@ -71,7 +71,26 @@ StartBounds start_bounds(const OffsetPomdp& pomdp, const AlphaSet& set, const Sa
 
 }  // namespace
 
-SolveResult solve_pomdp(const OffsetPomdp& pomdp, const SolveOptions& options, const ProgressSink& progress) {
+namespace {
+
+// The first vectors: the blind plan, then the seed graph's nodes best at some belief.
+AlphaSet first_set(const BlindPlan& plan, const PolicyGraph* seed, const std::vector<Belief>& beliefs) {
+  if (seed == nullptr) return AlphaSet(plan.cost, {static_cast<std::uint32_t>(plan.first_action)});
+  const std::vector<std::size_t> nodes = nodes_best_at(*seed, beliefs);
+  Eigen::MatrixXd columns(plan.cost.size(), static_cast<Eigen::Index>(nodes.size() + 1));
+  std::vector<std::uint32_t> actions{static_cast<std::uint32_t>(plan.first_action)};
+  columns.col(0) = plan.cost;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    columns.col(static_cast<Eigen::Index>(i + 1)) = seed->vectors.col(static_cast<Eigen::Index>(nodes[i]));
+    actions.push_back(seed->actions[nodes[i]]);
+  }
+  return AlphaSet(columns, std::move(actions));
+}
+
+}  // namespace
+
+SolveResult solve_pomdp(const OffsetPomdp& pomdp, const SolveOptions& options, const ProgressSink& progress,
+                        const PolicyGraph* seed) {
   options.validate();
   const auto began = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count(); };
@@ -79,16 +98,20 @@ SolveResult solve_pomdp(const OffsetPomdp& pomdp, const SolveOptions& options, c
   const Eigen::VectorXd corners = mdp_values(pomdp);
   const Eigen::MatrixXd q = qmdp_vectors(pomdp, corners);
   const BlindPlan plan = blind_plan_vector(pomdp, corners);
-  const std::vector<Belief> beliefs = collect_beliefs(pomdp, q, options.collection);
+  if (seed != nullptr && (seed->vectors.rows() != pomdp.state_count() || seed->size() == 0)) {
+    throw std::invalid_argument("the seed graph's vectors are not over this POMDP's states");
+  }
+  const std::vector<Belief> beliefs = collect_beliefs(pomdp, q, options.collection, seed);
 
-  AlphaSet set(plan.cost, {static_cast<std::uint32_t>(plan.first_action)});
+  AlphaSet set = first_set(plan, seed, beliefs);
   const std::size_t points = std::min(options.lower_bound_points, beliefs.size());
   SawtoothBound lower(pomdp, corners, std::vector<Belief>(beliefs.begin(), beliefs.begin() + static_cast<std::ptrdiff_t>(points)));
 
   SolveResult result;
   result.beliefs = beliefs.size();
   std::size_t iteration = 0;
-  const nlohmann::json settings = options.to_json();
+  nlohmann::json settings = options.to_json();
+  if (seed != nullptr) settings["first_vectors"] = seed->name;
   if (!options.checkpoint.empty() && std::filesystem::exists(options.checkpoint)) {
     SolveCheckpoint c = read_checkpoint(options.checkpoint);
     if (c.fingerprint != pomdp.fingerprint() || c.settings != settings) {
@@ -106,6 +129,10 @@ SolveResult solve_pomdp(const OffsetPomdp& pomdp, const SolveOptions& options, c
   }
 
   std::vector<double> values = belief_values(beliefs, set, options.threads);
+  if (result.resumed_at == 0) {
+    result.first_upper = start_bounds(pomdp, set, lower).upper;
+    result.first_vectors = set.size();
+  }
   std::size_t stalled = 0;
   result.stop_reason = "iteration limit";
   while (iteration < options.max_iterations) {

@@ -17,6 +17,7 @@
 #include "policies/alpha_vector_solution.hpp"
 #include "solve/belief_collection.hpp"
 #include "solve/offset_pomdp.hpp"
+#include "solve/sweep_graph.hpp"
 
 namespace olfsearch::solve {
 
@@ -59,10 +60,21 @@ struct SolveResult {
   std::size_t beliefs = 0;
   std::size_t resumed_at = 0;  // the iteration the checkpoint held (0: a fresh start)
   std::string stop_reason;
+  // The first vectors' bound at the start beliefs (before any iteration), and how many
+  // vectors they were: the blind plan, and the seed graph's vectors best at some belief.
+  double first_upper = 0.0;
+  std::size_t first_vectors = 0;
 };
 
 using ProgressSink = std::function<void(const IterationReport&)>;
 
-SolveResult solve_pomdp(const OffsetPomdp& pomdp, const SolveOptions& options, const ProgressSink& progress = {});
+// `seed`: null (the first vector is the blind plan, solve/mdp_bounds.hpp), or a policy
+// graph of the POMDP (solve/sweep_graph.hpp) whose vectors join the blind plan's, those
+// best at some belief of the set, and whose moves guide a quarter of the belief
+// collection. Its vectors are policy trees' costs, so the upper bound starts at the
+// graph's value at the starts (or below) and only falls from there. It changes the
+// settings (a checkpoint of an unseeded run is refused, and the other way round).
+SolveResult solve_pomdp(const OffsetPomdp& pomdp, const SolveOptions& options, const ProgressSink& progress = {},
+                        const PolicyGraph* seed = nullptr);
 
 }  // namespace olfsearch::solve
