@@ -84,6 +84,9 @@ void run_solve(const SolveCommandOptions& o) {
     std::remove((*path + ".tmp").c_str());
   }
 
+  if (o.first_vectors != "blind" && scenario.world->name() != "lattice") {
+    throw UsageError("--first-vectors " + o.first_vectors + " needs the lattice world (a sweep steers by its wind)");
+  }
   const solve::OffsetPomdp pomdp = solve::make_offset_pomdp(scenario, pomdp_options);
   std::cerr << "solving " << scenario.describe() << ": " << pomdp.state_count() << " states, " << pomdp.action_count()
             << " moves, " << pomdp.outcome_count() << " outcomes, " << pomdp.starts().size() << " start beliefs\n";
@@ -99,15 +102,12 @@ void run_solve(const SolveCommandOptions& o) {
   };
   std::optional<solve::PolicyGraph> seed;
   if (o.first_vectors != "blind") {
-    if (scenario.world->name() != "lattice") {
-      throw UsageError("--first-vectors " + o.first_vectors + " needs the lattice world (a sweep steers by its wind)");
-    }
     seed = solve::sweep_policy_graph(pomdp, scenario, o.first_vectors);
     std::cerr << "first vectors: the policy graph of " << seed->name << ", " << seed->size()
               << " nodes, its cost from the first contact " << std::setprecision(6) << seed->start_value(pomdp) << "\n";
   }
   const solve::SolveResult result = solve::solve_pomdp(pomdp, options, progress, seed ? &*seed : nullptr);
-  if (seed) {
+  if (seed && result.resumed_at == 0) {
     std::cerr << "seeded with " << result.first_vectors << " vectors (the blind plan and the graph's best at some belief): "
               << "upper bound " << std::setprecision(6) << result.first_upper << " before the first iteration\n";
   }
