@@ -4,6 +4,7 @@
 // the start beliefs in the model), and Perseus seeded with them starts at the cone's
 // value and never rises above it.
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -153,6 +154,34 @@ TEST(SweepGraph, SeededRunsAreDeterministicWhateverTheThreadCount) {
   const SolveResult two = solve_pomdp(pomdp, options, {}, &g);
   EXPECT_EQ(one.solution.sets.front().vectors, two.solution.sets.front().vectors);
   EXPECT_EQ(one.solution.upper_bound, two.solution.upper_bound);
+}
+
+TEST(SweepGraph, ASeededRunResumesExactlyAndRefusesAnUnseededCheckpoint) {
+  const eval::Scenario scenario = lattice(0, 3);
+  const OffsetPomdp pomdp = make_offset_pomdp(scenario, {});
+  const PolicyGraph g = sweep_policy_graph(pomdp, scenario);
+  const std::string path = (std::filesystem::temp_directory_path() / "olfsearch-seeded-resume.ckpt").string();
+  std::filesystem::remove(path);
+  SolveOptions straight;
+  straight.collection.beliefs = 150;
+  straight.lower_bound_points = 20;
+  straight.max_iterations = 4;
+  straight.stall_iterations = 100;
+  straight.target_gap = 0.0;
+  const SolveResult whole = solve_pomdp(pomdp, straight, {}, &g);
+  SolveOptions first = straight;
+  first.checkpoint = path;
+  first.max_iterations = 2;
+  solve_pomdp(pomdp, first, {}, &g);
+  SolveOptions rest = first;
+  rest.max_iterations = 4;
+  // The seed is part of the settings: an unseeded run cannot resume a seeded checkpoint.
+  EXPECT_THROW(solve_pomdp(pomdp, rest), std::invalid_argument);
+  const SolveResult resumed = solve_pomdp(pomdp, rest, {}, &g);
+  std::filesystem::remove(path);
+  EXPECT_EQ(resumed.resumed_at, 2u);
+  EXPECT_TRUE(resumed.solution.sets[0].vectors == whole.solution.sets[0].vectors);
+  EXPECT_EQ(resumed.solution.upper_bound, whole.solution.upper_bound);
 }
 
 TEST(SweepGraph, IsRefusedForAnotherWorldOrAStrategyThatDoesNotSweep) {
