@@ -77,4 +77,19 @@ TEST(SolveCommand, CompareRefusesASolutionOfAnotherScenarioOrAMissingOne) {
   expect_one_line_refusal(run("solve --start 0,5 --stranded-cost -1 --out " + sol, dir), "--stranded-cost");
 }
 
+TEST(SolveCommand, SeedsTheLatticeWithTheConesPolicyGraphAndRefusesItElsewhere) {
+  const ScratchDir dir;
+  const std::string sol = (dir / "lattice.bin").string();
+  const Result seeded =
+      run("solve --start 0,3 --first-vectors cone --beliefs 100 --lower-points 20 --iterations 2 --out " + sol, dir);
+  ASSERT_EQ(seeded.status, 0) << seeded.err;
+  EXPECT_THAT(seeded.err, HasSubstr("first vectors: the policy graph of cone"));
+  EXPECT_THAT(seeded.err, HasSubstr("before the first iteration"));
+  expect_one_line_refusal(run("solve" + kTiny + " --first-vectors cone --out " + (dir / "x.bin").string(), dir),
+                          "needs the lattice world");
+  const Result unknown = run("solve --start 0,3 --first-vectors spiral --out " + (dir / "y.bin").string(), dir);
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_THAT(unknown.err, HasSubstr("--first-vectors"));
+}
+
 }  // namespace
