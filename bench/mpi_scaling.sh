@@ -53,7 +53,7 @@ run() {
     cpu+=$(awk '{printf "%.2f+%.2f ", $1, $2}' "$f")
   done
   local eval_seconds
-  eval_seconds=$(python3 -c "import json,sys; print('%.2f' % json.load(open(sys.argv[1]))['wall_seconds'])" "$out.json")
+  eval_seconds=$(python3 -c "import json,sys; d = json.load(open(sys.argv[1])); print('%.2f' % d['results'][0]['wall_seconds'])" "$out.json")
   if [[ -n ${reference:-} ]]; then
     cmp -s "$reference" "$out.csv" || { echo "records of $name differ from the first run's" >&2; exit 1; }
   else

@@ -92,9 +92,19 @@ void run_on_threads(std::size_t count, const std::function<void(std::size_t, uns
 void run_on_workers(std::size_t count, const policies::Policy& policy,
                     const std::function<void(std::size_t, policies::Policy&)>& work, const PoolOptions& options) {
   if (count == 0) return;
-  std::vector<std::unique_ptr<policies::Policy>> clones;
-  for (unsigned t = 0; t < worker_threads(options.threads, count); ++t) clones.push_back(policy.clone());
-  run_on_threads(count, [&](std::size_t item, unsigned worker) { work(item, *clones[worker]); }, options);
+  // Each thread makes its own clone, so that it lives in that thread's memory: clones made
+  // one after the other by one thread lie side by side, and a policy's state, written at
+  // every step, would then share cache lines between threads (measured: twice the CPU
+  // time per episode in some runs, depending on where the allocator put them).
+  std::vector<std::unique_ptr<policies::Policy>> clones(worker_threads(options.threads, count));
+  run_on_threads(
+      count,
+      [&](std::size_t item, unsigned worker) {
+        std::unique_ptr<policies::Policy>& clone = clones[worker];
+        if (!clone) clone = policy.clone();
+        work(item, *clone);
+      },
+      options);
 }
 
 }  // namespace olfsearch::eval

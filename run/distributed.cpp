@@ -13,6 +13,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <utility>
 
@@ -91,6 +92,11 @@ eval::Evaluation evaluate_here(const eval::Scenario& scenario, const policies::P
 constexpr int kWorkTag = 1;     // rank 0 -> rank: ranges [begin, end) of indices; none: stop
 constexpr int kRecordsTag = 2;  // rank -> rank 0: the records of the last chunk (none at first)
 constexpr std::chrono::microseconds kPollInterval{200};
+// Rank 0's main thread between looks for the other ranks' records: it shares a core with
+// rank 0's own worker, and every wake-up takes that core from it. A rank asks for its next
+// chunk while it still has one to run (kChunksInFlight), so the wait costs it nothing.
+constexpr std::chrono::microseconds kDealerPollInterval{1000};
+constexpr int kChunksInFlight = 2;
 constexpr std::chrono::microseconds kIdlePollInterval{2000};  // at the end, when latency is no matter
 constexpr std::chrono::milliseconds kAbortDrainTime{250};     // before MPI_Abort, for the error line
 constexpr std::chrono::milliseconds kProgressInterval{250};
@@ -217,17 +223,24 @@ std::vector<std::uint64_t> from_ranges(const std::vector<std::uint64_t>& ranges)
 }
 
 // Deals the pending indices in chunks, to rank 0's own worker and to the other ranks.
+// Chunks shrink as the work runs out (guided self-scheduling: a share of what remains), so
+// that the ranks finish together: the last chunks, which decide who waits at the end,
+// are small, while the first are large enough that few messages cross.
 class ChunkDealer {
  public:
   ChunkDealer(std::vector<std::uint64_t> pending, int ranks, std::uint64_t max_chunk)
       : pending_(std::move(pending)),
-        chunk_(std::clamp<std::uint64_t>(pending_.size() / (16 * static_cast<std::uint64_t>(ranks)), 1, max_chunk)) {}
+        shares_(8 * static_cast<std::uint64_t>(ranks)),
+        max_chunk_(max_chunk),
+        min_chunk_(std::clamp<std::uint64_t>(pending_.size() / (64 * static_cast<std::uint64_t>(ranks)), 1, max_chunk)) {}
 
   // The next chunk; empty when all are dealt or after cancel().
   std::vector<std::uint64_t> next() {
     const std::lock_guard lock(mutex_);
     const std::size_t begin = dealt_;
-    dealt_ = std::min(pending_.size(), dealt_ + chunk_);
+    const std::uint64_t remaining = pending_.size() - dealt_;
+    const std::uint64_t size = std::clamp<std::uint64_t>(remaining / shares_, min_chunk_, max_chunk_);
+    dealt_ = std::min<std::size_t>(pending_.size(), dealt_ + size);
     return {pending_.begin() + static_cast<std::ptrdiff_t>(begin),
             pending_.begin() + static_cast<std::ptrdiff_t>(dealt_)};
   }
@@ -240,7 +253,9 @@ class ChunkDealer {
  private:
   std::mutex mutex_;
   const std::vector<std::uint64_t> pending_;
-  const std::uint64_t chunk_;
+  const std::uint64_t shares_;
+  const std::uint64_t max_chunk_;
+  const std::uint64_t min_chunk_;
   std::size_t dealt_ = 0;
 };
 
@@ -284,7 +299,8 @@ std::vector<eval::EpisodeRecord> coordinate(const eval::Evaluator& evaluator, st
 
   auto shown = Clock::now();
   try {
-    for (int active = ranks - 1; (active > 0 && !local_failed) || local_running;) {
+    // Each other rank has kChunksInFlight requests open until it is told, once for each, to stop.
+    for (int active = kChunksInFlight * (ranks - 1); (active > 0 && !local_failed) || local_running;) {
       int arrived = 0;
       MPI_Status status;
       if (active > 0 && !local_failed) MPI_Iprobe(MPI_ANY_SOURCE, kRecordsTag, MPI_COMM_WORLD, &arrived, &status);
@@ -293,7 +309,7 @@ std::vector<eval::EpisodeRecord> coordinate(const eval::Evaluator& evaluator, st
           line->update(done);
           shown = Clock::now();
         }
-        std::this_thread::sleep_for(kPollInterval);
+        std::this_thread::sleep_for(kDealerPollInterval);
         continue;
       }
       const std::vector<char> bytes = receive<char>(status.MPI_SOURCE, kRecordsTag, MPI_BYTE);
@@ -314,22 +330,28 @@ std::vector<eval::EpisodeRecord> coordinate(const eval::Evaluator& evaluator, st
   return collected;
 }
 
-// Every other rank: asks for chunks and returns their records until told to stop. It
-// holds the records of one chunk at a time: they leave as bytes before the next is run.
+// Every other rank: asks for chunks and returns their records until told to stop. It asks
+// for kChunksInFlight chunks at first and for one more with the records of each it ran, so
+// that the next is here before the last is done. It holds the records of one chunk at a
+// time: they leave as bytes before the next is run.
 RankLoad work(const eval::Evaluator& evaluator) {
   RankLoad load;
-  std::vector<char> bytes;  // none: the first request
-  for (;;) {
-    send_records(bytes);
+  std::vector<char> bytes;
+  for (int k = 0; k < kChunksInFlight; ++k) send_records(bytes);  // requests without records
+  for (int open = kChunksInFlight; open > 0;) {
     const std::vector<std::uint64_t> chunk = from_ranges(receive<std::uint64_t>(0, kWorkTag, MPI_UINT64_T));
-    if (chunk.empty()) return load;
+    --open;
+    if (chunk.empty()) continue;  // told to stop: every request still open is answered so
     bytes.clear();
     const std::vector<eval::EpisodeRecord> records = evaluator.run(chunk);
     for (const eval::EpisodeRecord& r : records) pack(r, bytes);
     ++load.chunks;
     load.episodes += records.size();
     load.most_records_held = std::max<std::uint64_t>(load.most_records_held, records.size());
+    send_records(bytes);
+    ++open;
   }
+  return load;
 }
 
 eval::Evaluation evaluate_over_job(const eval::Scenario& scenario, const policies::Policy& policy,
@@ -381,9 +403,28 @@ bool launched_by_mpirun() {
   return false;
 }
 
+#ifdef OLFSEARCH_WITH_MPI
+namespace {
+
+// Whether Open MPI's launcher says that every rank of the job runs on this host.
+bool job_on_one_host() {
+  const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
+  const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+  return size != nullptr && local != nullptr && std::string_view(size) == std::string_view(local);
+}
+
+}  // namespace
+#endif
+
 MpiSession::MpiSession([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv) {
 #ifdef OLFSEARCH_WITH_MPI
   if (!launched_by_mpirun()) return;
+  // On one host the ranks talk through shared memory, which Open MPI's ob1 layer serves
+  // as well as UCX does, and UCX's start-up costs about 0.2 s per job (measured on 2 ranks,
+  // against 0.42 s for the whole launch): a job of many short runs pays it every time.
+  // Across hosts UCX (the fast networks' layer) stays Open MPI's choice, and a layer the
+  // user names (OMPI_MCA_pml) is never overridden.
+  if (job_on_one_host()) setenv("OMPI_MCA_pml", "ob1", 0);
   int provided = 0;
   if (MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS) {
     throw std::runtime_error("cannot join the MPI job (MPI_Init_thread failed)");

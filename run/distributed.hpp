@@ -11,11 +11,13 @@
 // records come back ordered by index, so every statistic computed from them is too.
 //
 // How the work is shared: rank 0 hands out chunks of pending indices on request and runs
-// chunks itself between requests; a rank asks for the next chunk when it returns the
-// records of the last. Search times are heavy-tailed, so dealing chunks on demand keeps
-// the ranks busy until the end where a fixed split would leave the fast ones idle. Chunks
-// hold about pending / (16 K) episodes, at most Distribution::max_chunk, so that the last
-// chunk costs little and a killed run loses little beyond what its checkpoint holds.
+// chunks itself between requests; a rank returns the records of each chunk with a request
+// for another, and keeps one request open ahead, so that it never waits for its next
+// chunk. Search times are heavy-tailed, so dealing chunks on demand keeps the ranks busy
+// until the end where a fixed split would leave the fast ones idle. A chunk holds 1/(8 K)
+// of the episodes still to deal (at least pending / (64 K), at most Distribution::max_chunk),
+// so that the last chunks cost little, the ranks end together, and a killed run loses
+// little beyond what its checkpoint holds.
 //
 // Where the records go: every record streams to rank 0, one chunk at a time, and stays
 // there. Rank 0 alone calls the journal's sink (a checkpoint), shows progress, and returns
