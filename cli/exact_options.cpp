@@ -3,6 +3,8 @@
 
 #include <limits>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "cli/command.hpp"
 #include "cli/options.hpp"
@@ -35,6 +37,11 @@ ExactRun ExactLatticeOptions::resolve() const {
   const double trim = parse_real(pmf_trim, "--pmf-trim");
   if (!(trim >= 0.0 && trim < 1.0)) throw UsageError("--pmf-trim must lie in [0, 1), got " + pmf_trim);
   run.options.pmf_trim = trim;
+  try {
+    run.options.method = eval::parse_exact_method(method);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--method: ") + e.what());
+  }
   return run;
 }
 
@@ -59,6 +66,12 @@ void add_exact_lattice_options(CLI::App& command, ExactLatticeOptions& options, 
       .add_option("--pmf-trim", options.pmf_trim,
                   "With a pmf: trim each vertex's arrival-time pmf of its two tails up to this fraction of its "
                   "mass (reported in pmf_unresolved, which bounds every pmf entry and quantile); 0: none")
+      ->capture_default_str();
+  command
+      .add_option("--method", options.method,
+                  "cone/pruned: row-sweep (every path's contacts of a row in one sweep) or per-contact (each "
+                  "path contact by contact, the slower reference); the same law")
+      ->check(CLI::IsMember(std::vector<std::string>{"row-sweep", "per-contact"}))
       ->capture_default_str();
 }
 

@@ -27,12 +27,13 @@ struct ExactLatticeOptions {
   std::string cut = "1e-15";
   std::string hit_floor = "1e-20";
   std::string pmf_trim = "1e-12";
+  std::string method = "row-sweep";
 
   // Validated values; throws UsageError naming the option.
   ExactRun resolve() const;
 };
 
-// --decay, --tmax, --cut, --hit-floor, --pmf-trim, and --wind unless the command has its own.
+// --decay, --tmax, --cut, --hit-floor, --pmf-trim, --method, and --wind unless the command has its own.
 void add_exact_lattice_options(CLI::App& command, ExactLatticeOptions& options, bool with_wind = true);
 
 }  // namespace olfsearch::cli

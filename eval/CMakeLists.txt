@@ -18,7 +18,9 @@ olfsearch_module(eval
     exact_path.cpp
     exact_strategy.cpp
     exact_law.cpp
+    exact_contact_rows.cpp
     exact_evaluator.cpp
+    exact_row_sweep.cpp
     exact_scaling.cpp
     local_exponent.cpp
   DEPENDS

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "eval/exact_evaluator.hpp"
 
+#include "eval/exact_contact_rows.hpp"
+#include "eval/exact_row_sweep.hpp"
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -14,33 +17,10 @@ namespace olfsearch::eval {
 
 namespace {
 
-// What has arrived at one vertex: m0 = P(reach), m1 = E[tau 1{reach}], m2 = E[tau^2 1{reach}].
-struct Mass {
-  long double m0 = 0.0L;
-  long double m1 = 0.0L;
-  long double m2 = 0.0L;
-};
-
-// An arrival-time pmf: p[i] = P(tau = lo + i, reach).
-struct Pmf {
-  long lo = 0;
-  std::vector<double> p;
-  long hi() const { return lo + static_cast<long>(p.size()) - 1; }
-};
-
-// The contact law of one row's sites: hit probability and P(dx | hit), dx = -1, 0, +1.
-struct SiteLaw {
-  double h = 0.0;
-  std::array<double, 3> w{};
-};
-
-struct RowLaw {
-  int possible_lo = 1;  // sites with a nonzero hit probability
-  int possible_hi = 0;
-  int lo = 1;           // those at or above the floor, whose contacts are followed
-  int hi = 0;
-  std::vector<SiteLaw> sites;  // x = lo .. hi
-};
+using exact_detail::Mass;
+using exact_detail::Pmf;
+using exact_detail::RowLaw;
+using exact_detail::SiteLaw;
 
 long overlap(int a_lo, int a_hi, int b_lo, int b_hi) {
   const int lo = std::max(a_lo, b_lo);
@@ -59,27 +39,8 @@ class Recursion {
   Recursion(const ExactStrategy& strategy, const plume::LatticeWorld& world, const ExactOptions& options)
       : strategy_(strategy), world_(world), sampler_(world.sampler()), options_(options),
         rows_(static_cast<std::size_t>(world.start().y)) {
-    const int y0 = world.start().y;
-    rows_law_.resize(static_cast<std::size_t>(y0) + 1);
-    for (int y = 1; y <= y0; ++y) {
-      // The sites where a hit is possible at all (nonzero in the sampler's table), and
-      // within them those at or above the floor, where the contacts are followed. Both
-      // are intervals: P_y(x) is log-concave in x.
-      RowLaw& r = rows_law_[static_cast<std::size_t>(y)];
-      r.possible_lo = -y;
-      while (r.possible_lo <= y && hit(r.possible_lo, y) == 0.0) ++r.possible_lo;
-      r.possible_hi = y;
-      while (r.possible_hi >= r.possible_lo && hit(r.possible_hi, y) == 0.0) --r.possible_hi;
-      const double floor = strategy.kind == ExactStrategyKind::sweep ? options.hit_floor : 0.0;
-      r.lo = r.possible_lo;
-      while (r.lo <= r.possible_hi && hit(r.lo, y) < floor) ++r.lo;
-      r.hi = r.possible_hi;
-      while (r.hi >= r.lo && hit(r.hi, y) < floor) --r.hi;
-      for (int x = r.lo; x <= r.hi; ++x) {
-        const auto w = direction_weights(x, y);
-        r.sites.push_back({hit(x, y), {static_cast<double>(w[0]), static_cast<double>(w[1]), static_cast<double>(w[2])}});
-      }
-    }
+    const double floor = strategy.kind == ExactStrategyKind::sweep ? options.hit_floor : 0.0;
+    rows_law_ = exact_detail::contact_row_laws(sampler_, world.start().y, floor);
     law_.tmax = options.tmax;
     if (pmf_on()) found_pmf_.assign(static_cast<std::size_t>(options.tmax) + 1, 0.0);
   }
@@ -120,16 +81,8 @@ class Recursion {
     }
   }
 
-  // P(dx | hit at (x, y)) as the sampler draws it: p_dx P_{y-1}(x - dx), normalised.
   std::array<long double, 3> direction_weights(int x, int y) const {
-    const plume::PlumeParams& p = sampler_.params();
-    const plume::LatticeLaw& law = sampler_.law();
-    std::array<long double, 3> w{static_cast<long double>(p.p_left) * law(y - 1, x + 1),
-                                 static_cast<long double>(p.p_stay) * law(y - 1, x),
-                                 static_cast<long double>(p.p_right) * law(y - 1, x - 1)};
-    const long double total = w[0] + w[1] + w[2];
-    for (long double& v : w) v = total > 0 ? v / total : 0.0L;
-    return w;
+    return exact_detail::direction_weights(sampler_, x, y);
   }
 
   // What one leg's contacts send to each vertex of the row below: sum of weights w, of
@@ -213,10 +166,7 @@ class Recursion {
   }
 
   static void add(Mass& to, long double weight, const Mass& from, long shift) {
-    const long double s = shift;
-    to.m0 += weight * from.m0;
-    to.m1 += weight * (from.m1 + s * from.m0);
-    to.m2 += weight * (from.m2 + 2 * s * from.m1 + s * s * from.m0);
+    exact_detail::add_delayed(to, weight, from, shift);
   }
 
   // to(t) += weight * from(t - shift) for t <= tmax.
@@ -233,27 +183,7 @@ class Recursion {
     for (long j = 0; j < n; ++j) out[j] += w * in[j];
   }
 
-  void extend(Pmf& pmf, long first, long last) {
-    if (pmf.p.empty()) {
-      pmf.lo = first;
-      pmf.p.assign(static_cast<std::size_t>(last - first + 1), 0.0);
-      track(static_cast<long>(pmf.p.size()) * 8);
-      return;
-    }
-    const long lo = std::min(pmf.lo, first);
-    const long hi = std::max(pmf.hi(), last);
-    if (lo == pmf.lo && hi == pmf.hi()) return;
-    const long before = static_cast<long>(pmf.p.size());
-    if (lo == pmf.lo) {
-      pmf.p.resize(static_cast<std::size_t>(hi - lo + 1), 0.0);
-    } else {
-      std::vector<double> grown(static_cast<std::size_t>(hi - lo + 1), 0.0);
-      std::copy(pmf.p.begin(), pmf.p.end(), grown.begin() + (pmf.lo - lo));
-      pmf.p = std::move(grown);
-      pmf.lo = lo;
-    }
-    track((static_cast<long>(pmf.p.size()) - before) * 8);
-  }
+  void extend(Pmf& pmf, long first, long last) { track(exact_detail::extend(pmf, first, last) * 8); }
 
   void allocate(Row& row, int y) {
     const auto width = static_cast<std::size_t>(2 * y + 1);
@@ -278,25 +208,13 @@ class Recursion {
     peak_bytes_ = std::max(peak_bytes_, bytes_);
   }
 
-  // Drops the longest prefix and the longest suffix of `pmf` whose masses are each at most
-  // `budget`, adding what it drops to pmf_unresolved: the arrival times a vertex reaches
-  // with almost no probability no longer widen every deposit it makes.
+  // Drops the thin tails of `pmf` (ExactOptions::pmf_trim), counting them in pmf_unresolved:
+  // the arrival times a vertex reaches with almost no probability no longer widen every
+  // deposit it makes.
   void trim(Pmf& pmf, long double budget) {
-    if (!(budget > 0) || pmf.p.empty()) return;
-    std::size_t first = 0;
-    long double head = 0;
-    while (first < pmf.p.size() && head + pmf.p[first] <= budget) head += pmf.p[first++];
-    std::size_t end = pmf.p.size();
-    long double tail = 0;
-    while (end > first && tail + pmf.p[end - 1] <= budget) tail += pmf.p[--end];
-    if (first == 0 && end == pmf.p.size()) return;
-    law_.pmf_unresolved += head + tail;
-    law_.cost.trimmed_entries += static_cast<long>(pmf.p.size() - (end - first));
-    track(-static_cast<long>(pmf.p.size() - (end - first)) * 8);
-    std::vector<double> kept(pmf.p.begin() + static_cast<std::ptrdiff_t>(first),
-                             pmf.p.begin() + static_cast<std::ptrdiff_t>(end));
-    pmf.lo += static_cast<long>(first);
-    pmf.p = std::move(kept);
+    const long before = law_.cost.trimmed_entries;
+    law_.pmf_unresolved += exact_detail::trim_tails(pmf, budget, law_.cost.trimmed_entries);
+    track(-(law_.cost.trimmed_entries - before) * 8);
   }
 
   void process(plume::Site v, Row& row, std::size_t i) {
@@ -456,6 +374,16 @@ class Recursion {
 
 }  // namespace
 
+const char* to_string(ExactMethod method) {
+  return method == ExactMethod::row_sweep ? "row-sweep" : "per-contact";
+}
+
+ExactMethod parse_exact_method(const std::string& name) {
+  if (name == "row-sweep") return ExactMethod::row_sweep;
+  if (name == "per-contact") return ExactMethod::per_contact;
+  throw std::invalid_argument("the exact evaluator's method is row-sweep or per-contact, not '" + name + "'");
+}
+
 void ExactOptions::validate() const {
   if (tmax < 0) throw std::invalid_argument("the exact pmf's horizon tmax must be >= 0, got " + std::to_string(tmax));
   if (!(hit_floor >= 0 && hit_floor < 1)) {
@@ -474,8 +402,11 @@ void ExactOptions::validate() const {
 ExactLaw exact_law(const policies::Policy& policy, const plume::LatticeWorld& world, const ExactOptions& options) {
   options.validate();
   const ExactStrategy strategy = exact_strategy(policy, world);
-  ExactLaw law = Recursion(strategy, world, options).run();
+  ExactLaw law = strategy.kind == ExactStrategyKind::sweep && options.method == ExactMethod::row_sweep
+                     ? sweep_law_by_rows(strategy, world, options)
+                     : Recursion(strategy, world, options).run();
   law.policy = strategy.spec;
+  law.recursion = strategy.kind == ExactStrategyKind::passive ? "per-vertex" : to_string(options.method);
   law.start = world.start();
   law.wind = world.params();
   law.cut = options.cut;

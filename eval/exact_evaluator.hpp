@@ -52,12 +52,24 @@
 // deposit and freed once processed) plus their pmf supports; docs/performance.md has the
 // measured seconds and megabytes per start.
 
+#include <string>
+
 #include "eval/exact_law.hpp"
 #include "eval/exact_strategy.hpp"
 #include "plume/lattice_world.hpp"
 #include "policies/policy.hpp"
 
 namespace olfsearch::eval {
+
+// How the recursion gathers the contacts of the sweeps (passive has one way).
+enum class ExactMethod {
+  row_sweep,    // every path's contacts in a row by one sweep along it (eval/exact_row_sweep.hpp)
+  per_contact,  // each vertex's path contact by contact (below); the reference
+};
+
+// "row-sweep", "per-contact"; parse throws std::invalid_argument naming the choices.
+const char* to_string(ExactMethod method);
+ExactMethod parse_exact_method(const std::string& name);
 
 struct ExactOptions {
   // The pmf covers t = 0 .. tmax; 0 computes the moments only.
@@ -78,6 +90,8 @@ struct ExactOptions {
   // then drops at most 3 pmf_trim of its mass, at most 3 pmf_trim E[contacts] in all, and
   // what was dropped is counted exactly; it narrows each vertex's support to its body. 0: no trim.
   long double pmf_trim = 1e-12L;
+  // The sweeps' recursion; both compute the same law (tests/eval/exact_row_sweep_test.cpp).
+  ExactMethod method = ExactMethod::row_sweep;
 
   // Throws std::invalid_argument for tmax < 0, or a cut, floor or trim outside [0, 1).
   void validate() const;

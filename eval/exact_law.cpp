@@ -39,14 +39,16 @@ double ExactLaw::std() const {
 
 double ExactLaw::mean_lower() const {
   if (!(found > 0)) return kNaN;
-  const long double sum = skipped > 0 ? std::max(time_sum - skipped * time_bound, 0.0L) : time_sum;
-  return static_cast<double>(sum / (found + unresolved + skipped));
+  const long double s = skipped + rounding;
+  const long double sum = s > 0 ? std::max(time_sum - s * time_bound, 0.0L) : time_sum;
+  return static_cast<double>(sum / (found + unresolved + s));
 }
 
 double ExactLaw::mean_upper() const {
-  if (!(found > skipped)) return kNaN;
-  if (unresolved == 0 && skipped == 0) return mean();
-  return static_cast<double>((time_sum + (unresolved + skipped) * time_bound) / (found - skipped));
+  const long double s = skipped + rounding;
+  if (!(found > s)) return kNaN;
+  if (unresolved == 0 && s == 0) return mean();
+  return static_cast<double>((time_sum + (unresolved + s) * time_bound) / (found - s));
 }
 
 long double ExactLaw::pmf_mass() const {
@@ -83,7 +85,7 @@ double ExactLaw::smooth_quantile(double q) const {
 bool ExactLaw::quantile_is_exact(double q) const {
   const double t = quantile(q);
   if (!std::isfinite(t)) return false;
-  const long double slack = (pmf_unresolved + skipped) / found;
+  const long double slack = (pmf_unresolved + skipped + rounding) / found;
   const long double below = t >= 1 ? static_cast<long double>(cdf(static_cast<long>(t) - 1)) : 0.0L;
   const long double at = cdf(static_cast<long>(t));
   return below + slack < q && at - slack >= q;
@@ -114,11 +116,13 @@ nlohmann::json to_json(const ExactLaw& law) {
     pdf = {{"bin_edges", edges}, {"mass", mass}, {"density", density}};
   }
   const auto tail_bound = [&](long double sum, long double scale) {
-    return law.unresolved == 0 && law.skipped == 0 ? sum : sum + (law.unresolved + law.skipped) * scale;
+    const long double open = law.unresolved + law.skipped + law.rounding;
+    return open == 0 ? sum : sum + open * scale;
   };
   return {
       {"method", "exact"},
       {"policy", law.policy},
+      {"recursion", law.recursion},
       {"start", {law.start.x, law.start.y}},
       {"wind", {law.wind.p_left, law.wind.p_stay, law.wind.p_right}},
       {"decay", law.wind.decay},
@@ -130,6 +134,7 @@ nlohmann::json to_json(const ExactLaw& law) {
       {"pmf_trim", static_cast<double>(law.pmf_trim)},
       {"skipped", static_cast<double>(law.skipped)},
       {"hit_floor", law.hit_floor},
+      {"rounding", static_cast<double>(law.rounding)},
       {"search_time",
        {{"mean", number(law.mean())},
         {"mean_bounds", {number(law.mean_lower()), number(law.mean_upper())}},
@@ -151,6 +156,7 @@ nlohmann::json to_json(const ExactLaw& law) {
         {"dropped_vertices", law.cost.dropped_vertices},
         {"trimmed_entries", law.cost.trimmed_entries},
         {"contact_sites", law.cost.contact_sites},
+        {"legs", law.cost.legs},
         {"peak_rows", law.cost.peak_rows},
         {"peak_megabytes", law.cost.peak_megabytes}}},
   };

@@ -45,6 +45,7 @@ struct ExactCost {
   long vertices = 0;        // vertices whose path was walked
   long dropped_vertices = 0;
   long contact_sites = 0;   // path sites with a possible contact that were visited
+  long legs = 0;            // rows' runs of path sites walked (the row sweep's unit of work)
   long trimmed_entries = 0; // pmf entries trimmed from vertices' supports (ExactOptions::pmf_trim)
   long peak_rows = 0;       // rows of vertices held at once
   double peak_megabytes = 0.0;
@@ -52,6 +53,7 @@ struct ExactCost {
 
 struct ExactLaw {
   std::string policy;  // spec with every parameter
+  std::string recursion;  // how it was computed: "row-sweep", "per-contact" (passive: "per-vertex")
   plume::Site start;
   plume::PlumeParams wind;
   long double cut = 0.0L;
@@ -65,6 +67,10 @@ struct ExactLaw {
   // from the pmf): every pmf entry lies within this of the truth.
   long double pmf_unresolved = 0.0L;
   long double skipped = 0.0L;  // S: contacts ignored below the hit floor (union bound)
+  // R: what rounding in the row sweep's running sums can move (eval/exact_row_sweep.hpp),
+  // two-sided as S: every probability, pmf entry and CDF value within R, E[T^n 1{found}]
+  // within R time_bound^n. 0 for the contact-by-contact recursion, which only adds.
+  long double rounding = 0.0L;
   long double time_sum = 0.0L;         // E[T 1{found}]
   long double time_square_sum = 0.0L;  // E[T^2 1{found}]
   // The largest search time any dropped piece could have had (infinite for passive).

@@ -10,6 +10,7 @@ olfsearch_test(eval_policy_comparison_test SOURCES policy_comparison_test.cpp DE
 # enumeration of every contact pattern and against Monte Carlo of the evaluator.
 olfsearch_test(eval_exact_path_test SOURCES exact_path_test.cpp DEPENDS olfsearch::eval)
 olfsearch_test(eval_exact_evaluator_test SOURCES exact_evaluator_test.cpp DEPENDS olfsearch::stats olfsearch_test_support)
+olfsearch_test(eval_exact_row_sweep_test SOURCES exact_row_sweep_test.cpp DEPENDS olfsearch::eval)
 olfsearch_test(eval_local_exponent_test SOURCES local_exponent_test.cpp DEPENDS olfsearch::eval)
 olfsearch_test(eval_windy_scenario_test SOURCES windy_scenario_test.cpp DEPENDS olfsearch::eval)
 # The worlds whose plume has a state (filaments, movies) as scenarios.

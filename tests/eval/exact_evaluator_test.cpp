@@ -118,38 +118,44 @@ long expect_enumeration_agrees(const std::string& spec, const plume::PlumeParams
   const plume::LatticeWorld world(w, start);
   const auto policy = policies::builtin_registry().create(spec);
   const Enumerated brute = Enumeration(world, tmax).run(*policy);
-  ExactOptions options;
-  options.tmax = tmax;
-  options.cut = 0;
-  options.hit_floor = 0;
-  const ExactLaw exact = exact_law(*policy, world, options);
-  const std::string where = spec + " from " + plume::to_string(start);
-  // The enumeration itself: its branches carry all the probability.
-  EXPECT_NEAR(static_cast<double>(brute.found + brute.missed + brute.beyond), 1.0, 1e-12) << where;
-  EXPECT_EQ(exact.pmf.size(), brute.pmf.size()) << where;
-  if (exact.pmf.size() != brute.pmf.size()) return 0;
-  for (std::size_t t = 0; t < brute.pmf.size(); ++t) {
-    EXPECT_NEAR(exact.pmf[t], static_cast<double>(brute.pmf[t]), 1e-12) << where << ", t = " << t;
-  }
-  EXPECT_EQ(exact.unresolved, 0.0L) << where;
-  if (brute.beyond == 0) {
-    // Every episode ended by tmax: the totals and moments are complete in the enumeration.
-    long double sum = 0;
-    long double square = 0;
+  // Both recursions of the sweeps (passive has one): each must give the enumeration's law.
+  for (const ExactMethod method : {ExactMethod::row_sweep, ExactMethod::per_contact}) {
+    ExactOptions options;
+    options.tmax = tmax;
+    options.cut = 0;
+    options.hit_floor = 0;
+    options.method = method;
+    const ExactLaw exact = exact_law(*policy, world, options);
+    const std::string where = spec + " from " + plume::to_string(start) + " (" + to_string(method) + ")";
+    // The enumeration itself: its branches carry all the probability.
+    EXPECT_NEAR(static_cast<double>(brute.found + brute.missed + brute.beyond), 1.0, 1e-12) << where;
+    EXPECT_EQ(exact.pmf.size(), brute.pmf.size()) << where;
+    if (exact.pmf.size() != brute.pmf.size()) return 0;
+    // The row sweep's rounding bound must lie below the 1e-12 this comparison allows.
+    EXPECT_LT(static_cast<double>(exact.rounding), 1e-13) << where;
     for (std::size_t t = 0; t < brute.pmf.size(); ++t) {
-      sum += t * brute.pmf[t];
-      square += static_cast<long double>(t) * t * brute.pmf[t];
+      EXPECT_NEAR(exact.pmf[t], static_cast<double>(brute.pmf[t]), 1e-12) << where << ", t = " << t;
     }
-    EXPECT_NEAR(static_cast<double>(exact.found), static_cast<double>(brute.found), 1e-12) << where;
-    EXPECT_NEAR(static_cast<double>(exact.missed), static_cast<double>(brute.missed), 1e-12) << where;
-    EXPECT_NEAR(static_cast<double>(exact.time_sum), static_cast<double>(sum), 1e-10) << where;
-    EXPECT_NEAR(static_cast<double>(exact.time_square_sum), static_cast<double>(square), 1e-8) << where;
-  } else {
-    // Passive may wait past any horizon: what the enumeration left open is what the exact
-    // law puts beyond tmax (passive never gives up; with decay it can wait forever).
-    EXPECT_NEAR(static_cast<double>(exact.beyond_tmax() + exact.missed),
-                static_cast<double>(brute.beyond + brute.missed), 1e-12)
-        << where;
+    EXPECT_EQ(exact.unresolved, 0.0L) << where;
+    if (brute.beyond == 0) {
+      // Every episode ended by tmax: the totals and moments are complete in the enumeration.
+      long double sum = 0;
+      long double square = 0;
+      for (std::size_t t = 0; t < brute.pmf.size(); ++t) {
+        sum += t * brute.pmf[t];
+        square += static_cast<long double>(t) * t * brute.pmf[t];
+      }
+      EXPECT_NEAR(static_cast<double>(exact.found), static_cast<double>(brute.found), 1e-12) << where;
+      EXPECT_NEAR(static_cast<double>(exact.missed), static_cast<double>(brute.missed), 1e-12) << where;
+      EXPECT_NEAR(static_cast<double>(exact.time_sum), static_cast<double>(sum), 1e-10) << where;
+      EXPECT_NEAR(static_cast<double>(exact.time_square_sum), static_cast<double>(square), 1e-8) << where;
+    } else {
+      // Passive may wait past any horizon: what the enumeration left open is what the exact
+      // law puts beyond tmax (passive never gives up; with decay it can wait forever).
+      EXPECT_NEAR(static_cast<double>(exact.beyond_tmax() + exact.missed),
+                  static_cast<double>(brute.beyond + brute.missed), 1e-12)
+          << where;
+    }
   }
   return std::count_if(brute.pmf.begin(), brute.pmf.end(), [](long double p) { return p > 0; });
 }
