@@ -51,6 +51,15 @@
 // the rows of pending vertices (48 bytes per site of a row, rows allocated on first
 // deposit and freed once processed) plus their pmf supports; docs/performance.md has the
 // measured seconds and megabytes per start.
+//
+// That is the contact-by-contact recursion (ExactMethod::per_contact), kept as the
+// reference. The default for the sweeps, ExactMethod::row_sweep (eval/exact_row_sweep.hpp),
+// computes the same law with every path's contacts in a row gathered by one sweep along
+// it: moments cost O(1) per leg (a row crossed by a path), ~50 legs per vertex, so y0 =
+// 3200 takes about a minute of CPU; the pmf costs (legs x their support), about y0^2.5-3
+// (cone from (0, 400): 21 s of CPU, from (0, 800): 193 s), and it adds a computed bound
+// on its rounding
+// (ExactLaw::rounding).
 
 #include <string>
 

@@ -51,7 +51,6 @@ struct Leg {
   bool forward = true;    // swept toward +x
   long shift = 0;         // c: its vector on the sheared time is f(u - c)
   long double scale = 0;  // s / Q(a) (forward) or s / Q'(b) (backward)
-  Mass moments;           // scale x (the vertex's mass delayed by c)
   long first = 0;         // the entries first .. last of the vertex's pmf that the leg carries
   long last = -1;
 };
@@ -271,7 +270,6 @@ class RowSweep {
       l.shift =
           forward ? leg->offset - leg->x_first + 1 + r.hi : leg->offset + leg->x_first + 1 - r.lo;
       l.scale = survival / base;
-      exact_detail::add_delayed(l.moments, l.scale, m, l.shift);
       if (pmf_on()) window(l, survival - after(forward ? b : a));
       legs_[static_cast<std::size_t>(leg->y)].push_back(l);
       ++vertices_[static_cast<std::size_t>(slot)].pending;
@@ -388,7 +386,7 @@ class RowSweep {
     const int to = forward ? last : first;
     for (int i = from; forward ? i <= to : i >= to; i += step) {
       for (const int j : opens[static_cast<std::size_t>(i)]) {
-        add_moments(running, legs[static_cast<std::size_t>(j)].moments, 1.0L);
+        add_moments(running, legs[static_cast<std::size_t>(j)], 1.0L);
         ++open;
       }
       if (open > 0) {
@@ -417,7 +415,7 @@ class RowSweep {
         hits += h;
       }
       for (const int j : closes[static_cast<std::size_t>(i)]) {
-        add_moments(running, legs[static_cast<std::size_t>(j)].moments, -1.0L);
+        add_moments(running, legs[static_cast<std::size_t>(j)], -1.0L);
         --open;
       }
       if (open == 0) running = Mass{};  // what the removals leave is rounding
@@ -505,10 +503,14 @@ class RowSweep {
     track(-static_cast<long>(sum.size()) * 8);
   }
 
-  static void add_moments(Mass& to, const Mass& m, long double sign) {
-    to.m0 += sign * m.m0;
-    to.m1 += sign * m.m1;
-    to.m2 += sign * m.m2;
+  // Adds (sign +1) or removes (-1) a leg's moments on the sheared time: scale x (its
+  // vertex's mass delayed by the leg's shift), computed here rather than kept per leg.
+  void add_moments(Mass& to, const Leg& l, long double sign) const {
+    Mass m;
+    exact_detail::add_delayed(m, sign * l.scale, vertices_[static_cast<std::size_t>(l.vertex)].mass, l.shift);
+    to.m0 += m.m0;
+    to.m1 += m.m1;
+    to.m2 += m.m2;
   }
 
   // Adds (sign +1) or removes (-1) a leg's vector scale f(u - shift) to the running sum,

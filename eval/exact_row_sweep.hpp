@@ -32,15 +32,23 @@
 // over rows bounds the error of P(T = t, found) in L1, hence of every pmf entry and CDF
 // value (the running sums of the moments are in long double and add their own, smaller,
 // bound, times time_bound^n for E[T^n 1{found}]). That sum is ExactLaw::rounding, a
-// two-sided bound computed during the run (below 1e-12 at y0 = 1600). Everything else --
+// two-sided bound computed during the run (below 2.3e-9 at every start of
+// docs/performance.md, y0 <= 800). Everything else --
 // the cut, the hit floor, the pmf trim, the horizon -- acts exactly as in the
 // contact-by-contact recursion, and tests/eval/exact_row_sweep_test.cpp holds the two
 // against each other and against the enumeration of every contact pattern.
 //
-// Cost, measured in docs/performance.md: moments in seconds to y0 = 3200; the pmf pass
-// ~ y0^2.1 (vertices above the cut ~ y0^1.5, rows crossed per vertex ~ 50, support ~
-// y0^(5/8)). Memory: the pmfs of the vertices whose paths still cross rows not yet swept
-// (~50 rows of them) plus one row of targets.
+// Cost, measured in docs/performance.md: the moments O(1) per leg (~50 legs per vertex for
+// cone, up to a few hundred for pruned), a minute of CPU at y0 = 3200; the pmf pass (legs x
+// the width each leg carries), y0^2.5 in arithmetic and y0^2.5-3 in time once the pmfs
+// held outgrow the caches (cone from (0, 800): 193 s of CPU). Memory: the pmfs (and their
+// cumulative sums) of the vertices whose paths still cross rows not yet swept (~50 rows of
+// them), one row of targets, and the pending legs (64 bytes each).
+//
+// Two more savings, counted in ExactLaw::pmf_unresolved as the cut counts any piece it
+// drops: a leg carries only the entries of its vertex's pmf whose part passed on by its
+// contacts exceeds the cut at either tail, and a deposit that would carry less than the cut
+// is not made.
 
 #include "eval/exact_evaluator.hpp"
 #include "eval/exact_strategy.hpp"

@@ -200,6 +200,7 @@ ReproductionPlan ReproductionPlan::quick() {
   p.exact.histograms = p.histograms;
   p.exact.tradeoff = p.tradeoff;
   p.exact.y0 = {25, 50, 100};
+  p.exact.scaling_medians = true;  // the row sweep's pmf from (0, 100): about a second
   p.exact.scaling_episodes = 1000;
   p.filament.episodes = 1000;
   p.expected_minutes = 1.0;  // measured: 17 s of experiments, 11 s of figures
@@ -227,8 +228,9 @@ ReproductionPlan ReproductionPlan::full() {
   p.windy.episodes = 4000;
   p.exact.histograms = p.histograms;
   p.exact.tradeoff = p.tradeoff;
-  // Moments only: the exact pmf of the sweeps costs about y0^3 (cone from (0, 200) takes
-  // more than 5 minutes, docs/performance.md), their moments about y0^2.5 (800: minutes).
+  // Moments only: the row sweep's moments take seconds to y0 = 800, but its pmf pass grows
+  // as y0^2.5-3 (cone from (0, 400): 21 s of CPU, from (0, 800): 193 s and 2.8 GB; pruned
+  // from (0, 400): 39 s and 1.6 GB; docs/performance.md), too much for every run.
   p.exact.y0 = {25, 50, 100, 200, 400, 800};
   p.exact.scaling_episodes = 4000;
   p.filament.episodes = 5000;
