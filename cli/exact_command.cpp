@@ -50,8 +50,9 @@ void print_law(std::ostream& out, const eval::ExactLaw& law) {
                                 fmt("%.3g", static_cast<double>(law.pmf_unresolved)) + ")");
   print("skipped         ", fmt("%.3g", static_cast<double>(law.skipped)) + "  (hit floor " +
                                 fmt("%.3g", law.hit_floor) + ")");
+  print("rounding        ", fmt("%.3g", static_cast<double>(law.rounding)) + "  (" + law.recursion + ")");
   print("cost            ", fmt("%.3f", law.cost.seconds) + " s, " + std::to_string(law.cost.vertices) + " vertices, " +
-                                std::to_string(law.cost.contact_sites) + " contact sites, " +
+                                std::to_string(law.cost.contact_sites) + " contact sites, " + std::to_string(law.cost.legs) + " legs, " +
                                 fmt("%.1f", law.cost.peak_megabytes) + " MB");
 }
 
