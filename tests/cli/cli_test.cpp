@@ -63,6 +63,11 @@ TEST(CommandLine, RefusesAnExactPmfTrimOutsideTheUnitInterval) {
   expect_refused("exact --policy cone --start 0,10 --pmf-trim x", "--pmf-trim");
 }
 
+TEST(CommandLine, RefusesAnUnknownExactMethod) {
+  expect_refused("exact --policy cone --start 0,10 --method fft", "--method");
+  expect_refused("scaling --exact --policy cone --y0 10,20 --method fft", "--method");
+}
+
 TEST(CommandLine, RefusesAStartAtOrUpwindOfTheSource) {
   expect_refused("evaluate --policy cone --start 0,0", "downwind of the source");
   expect_refused("evaluate --policy cone --start 3,-5", "downwind of the source");
