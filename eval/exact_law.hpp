@@ -47,7 +47,7 @@ struct ExactCost {
   long contact_sites = 0;   // path sites with a possible contact that were visited
   long legs = 0;            // rows' runs of path sites walked (the row sweep's unit of work)
   long trimmed_entries = 0; // pmf entries trimmed from vertices' supports (ExactOptions::pmf_trim)
-  long peak_rows = 0;       // rows of vertices held at once
+  long peak_rows = 0;       // rows of vertices held at once (the contact-by-contact recursion)
   double peak_megabytes = 0.0;
 };
 
