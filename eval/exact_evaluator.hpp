@@ -51,6 +51,17 @@
 // the rows of pending vertices (48 bytes per site of a row, rows allocated on first
 // deposit and freed once processed) plus their pmf supports; docs/performance.md has the
 // measured seconds and megabytes per start.
+//
+// That is the contact-by-contact recursion (ExactMethod::per_contact), kept as the
+// reference. The default for the sweeps, ExactMethod::row_sweep (eval/exact_row_sweep.hpp),
+// computes the same law with every path's contacts in a row gathered by one sweep along
+// it: moments cost O(1) per leg (a row crossed by a path), ~50 legs per vertex, so y0 =
+// 3200 takes about a minute of CPU; the pmf costs (legs x their support), about y0^2.5-3
+// (cone from (0, 400): 21 s of CPU, from (0, 800): 193 s), and it adds a computed bound
+// on its rounding
+// (ExactLaw::rounding).
+
+#include <string>
 
 #include "eval/exact_law.hpp"
 #include "eval/exact_strategy.hpp"
@@ -58,6 +69,16 @@
 #include "policies/policy.hpp"
 
 namespace olfsearch::eval {
+
+// How the recursion gathers the contacts of the sweeps (passive has one way).
+enum class ExactMethod {
+  row_sweep,    // every path's contacts in a row by one sweep along it (eval/exact_row_sweep.hpp)
+  per_contact,  // each vertex's path contact by contact (below); the reference
+};
+
+// "row-sweep", "per-contact"; parse throws std::invalid_argument naming the choices.
+const char* to_string(ExactMethod method);
+ExactMethod parse_exact_method(const std::string& name);
 
 struct ExactOptions {
   // The pmf covers t = 0 .. tmax; 0 computes the moments only.
@@ -78,6 +99,8 @@ struct ExactOptions {
   // then drops at most 3 pmf_trim of its mass, at most 3 pmf_trim E[contacts] in all, and
   // what was dropped is counted exactly; it narrows each vertex's support to its body. 0: no trim.
   long double pmf_trim = 1e-12L;
+  // The sweeps' recursion; both compute the same law (tests/eval/exact_row_sweep_test.cpp).
+  ExactMethod method = ExactMethod::row_sweep;
 
   // Throws std::invalid_argument for tmax < 0, or a cut, floor or trim outside [0, 1).
   void validate() const;
