@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <iterator>
 #include <mutex>
 #include <optional>
 #include <span>
@@ -58,10 +59,16 @@ std::vector<std::uint64_t> pending_indices(std::uint64_t episodes, std::vector<e
   return pending;
 }
 
+// The finished and the fresh records, each ordered by index, as one run ordered by index:
+// a merge, since a sort of 10^6 records is a tenth of a second that rank 0 would spend
+// while the other ranks wait.
 std::vector<eval::EpisodeRecord> merged(std::vector<eval::EpisodeRecord> finished, std::vector<eval::EpisodeRecord> fresh) {
-  std::vector<eval::EpisodeRecord> all = std::move(finished);
-  all.insert(all.end(), std::make_move_iterator(fresh.begin()), std::make_move_iterator(fresh.end()));
-  std::sort(all.begin(), all.end(), [](const eval::EpisodeRecord& a, const eval::EpisodeRecord& b) { return a.index < b.index; });
+  if (finished.empty()) return fresh;
+  std::vector<eval::EpisodeRecord> all;
+  all.reserve(finished.size() + fresh.size());
+  std::merge(std::make_move_iterator(finished.begin()), std::make_move_iterator(finished.end()),
+             std::make_move_iterator(fresh.begin()), std::make_move_iterator(fresh.end()), std::back_inserter(all),
+             [](const eval::EpisodeRecord& a, const eval::EpisodeRecord& b) { return a.index < b.index; });
   return all;
 }
 
@@ -265,15 +272,19 @@ std::vector<eval::EpisodeRecord> coordinate(const eval::Evaluator& evaluator, st
                                             int ranks, const eval::RecordSink& sink,
                                             const eval::EvaluatorOptions& options, std::uint64_t max_chunk,
                                             RankLoad& load) {
+  // Each record goes to its place among the pending indices (ascending), so that the run
+  // comes out ordered by index whatever order the chunks came back in.
+  const std::vector<std::uint64_t> order = pending;
   ChunkDealer dealer(std::move(pending), ranks, max_chunk);
   std::mutex mutex;
-  std::vector<eval::EpisodeRecord> collected;
-  collected.reserve(dealer.size());
+  std::vector<eval::EpisodeRecord> collected(dealer.size());
   std::atomic<std::size_t> done{0};
   const auto deliver = [&](const eval::EpisodeRecord& r) {
+    const std::size_t slot =
+        static_cast<std::size_t>(std::lower_bound(order.begin(), order.end(), r.index) - order.begin());
     const std::lock_guard lock(mutex);
     if (sink) sink(r);
-    collected.push_back(r);
+    collected[slot] = r;
     done.fetch_add(1, std::memory_order_relaxed);
   };
 
