@@ -10,26 +10,13 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/cli/process.hpp"
+#include "tests/cli/without_cost.hpp"
 
 namespace olfsearch::test {
 namespace {
 
 const std::string kBinary = OLFSEARCH_BINARY;
 const std::string kMpiexec = OLFSEARCH_MPIEXEC;
-
-// What depends on how a run was spread (its cost and its layout), removed at every depth.
-// A JSON document's provenance (cli/provenance.hpp) names the command line and the time,
-// which differ from run to run by design: the results are compared.
-nlohmann::json without_cost(nlohmann::json report) {
-  if (report.is_object() && report.contains("results")) return without_cost(report["results"]);
-  if (report.is_array()) {
-    for (auto& r : report) r = without_cost(r);
-  } else if (report.is_object()) {
-    for (const char* key : {"wall_seconds", "episodes_per_second", "threads", "ranks"}) report.erase(key);
-    for (auto& [key, value] : report.items()) value = without_cost(value);
-  }
-  return report;
-}
 
 std::vector<std::string> single(std::vector<std::string> args) {
   args.insert(args.begin(), kBinary);

@@ -17,28 +17,18 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/cli/process.hpp"
+#include "tests/cli/without_cost.hpp"
 
 namespace olfsearch::test {
 namespace {
 
 const std::string kBinary = OLFSEARCH_BINARY;
 
-// A report without what depends on how it ran (time, threads, ranks), at any depth; notes
-// for people carry durations too.
-// The results of a JSON document (cli/provenance.hpp): its provenance names the command
-// line and the time, which differ from run to run by design.
-nlohmann::json without_cost(nlohmann::json report) {
-  if (report.is_object() && report.contains("results")) return without_cost(report["results"]);
-  if (report.is_array()) {
-    for (auto& r : report) r = without_cost(r);
-  } else if (report.is_object()) {
-    for (const char* key : {"wall_seconds", "episodes_per_second", "threads", "ranks", "notes", "preamble",
-                            "olfsearch_version", "commit", "command", "command_line", "created"}) {
-      report.erase(key);
-    }
-    for (auto& [key, value] : report.items()) value = without_cost(value);
-  }
-  return report;
+// What depends on how a run went, and the provenance (command line and time) and notes
+// for people, which carry durations too.
+nlohmann::json comparable(const nlohmann::json& report) {
+  return test::without_cost(report, {"notes", "preamble", "olfsearch_version", "commit", "command", "command_line",
+                                     "created"});
 }
 
 std::vector<std::string> with_outputs(std::vector<std::string> argv, const ScratchDir& dir, const std::string& tag) {
@@ -112,8 +102,8 @@ TEST(ResumedRun, AKilledEvaluationResumedWithTheSameCommandEqualsAnUninterrupted
   const Result uninterrupted = run(with_outputs(plain, dir, "plain"), dir);
   ASSERT_EQ(uninterrupted.status, 0) << uninterrupted.err;
   EXPECT_EQ(read_file(dir / "resumed.csv"), read_file(dir / "plain.csv"));
-  EXPECT_EQ(without_cost(nlohmann::json::parse(read_file(dir / "resumed.json"))),
-            without_cost(nlohmann::json::parse(read_file(dir / "plain.json"))));
+  EXPECT_EQ(comparable(nlohmann::json::parse(read_file(dir / "resumed.json"))),
+            comparable(nlohmann::json::parse(read_file(dir / "plain.json"))));
 
   // Run once more: the checkpoint is complete, so nothing runs and nothing is appended.
   const Result again = run(with_outputs(command, dir, "again"), dir);
@@ -139,8 +129,8 @@ TEST(ResumedRun, AKilledComparisonResumesEveryPolicyFromOneCheckpoint) {
   const Result uninterrupted = run(with_outputs(plain, dir, "plain"), dir);
   ASSERT_EQ(uninterrupted.status, 0) << uninterrupted.err;
   EXPECT_EQ(read_file(dir / "resumed.csv"), read_file(dir / "plain.csv"));
-  EXPECT_EQ(without_cost(nlohmann::json::parse(read_file(dir / "resumed.json"))),
-            without_cost(nlohmann::json::parse(read_file(dir / "plain.json"))));
+  EXPECT_EQ(comparable(nlohmann::json::parse(read_file(dir / "resumed.json"))),
+            comparable(nlohmann::json::parse(read_file(dir / "plain.json"))));
 }
 
 // The tuner's runs are declared as it makes them; a resumed search reads the finished
@@ -162,8 +152,8 @@ TEST(ResumedRun, AKilledTuningResumedWithTheSameCommandEqualsAnUninterruptedOne)
   std::vector<std::string> plain(command.begin(), command.end() - 2);
   const Result uninterrupted = run(with_outputs(plain, dir, "plain"), dir);
   ASSERT_EQ(uninterrupted.status, 0) << uninterrupted.err;
-  EXPECT_EQ(without_cost(nlohmann::json::parse(read_file(dir / "resumed.json"))),
-            without_cost(nlohmann::json::parse(read_file(dir / "plain.json"))));
+  EXPECT_EQ(comparable(nlohmann::json::parse(read_file(dir / "resumed.json"))),
+            comparable(nlohmann::json::parse(read_file(dir / "plain.json"))));
 }
 
 TEST(ResumedRun, AKilledReproductionResumedWithTheSameCommandWritesTheSameData) {
@@ -188,8 +178,8 @@ TEST(ResumedRun, AKilledReproductionResumedWithTheSameCommandWritesTheSameData) 
       EXPECT_EQ(read_file(other), read_file(entry.path())) << name;
       ++compared;
     } else if (entry.path().extension() == ".json") {
-      EXPECT_EQ(without_cost(nlohmann::json::parse(read_file(other))),
-                without_cost(nlohmann::json::parse(read_file(entry.path()))))
+      EXPECT_EQ(comparable(nlohmann::json::parse(read_file(other))),
+                comparable(nlohmann::json::parse(read_file(entry.path()))))
           << name;
       ++compared;
     }

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/cli/process.hpp"
+#include "tests/cli/without_cost.hpp"
 
 namespace olfsearch::test {
 namespace {
@@ -22,19 +23,6 @@ using Args = std::vector<std::string>;
 Args operator+(Args a, const Args& b) {
   a.insert(a.end(), b.begin(), b.end());
   return a;
-}
-
-// What depends on how a run was spread (its cost and its layout), removed at every depth,
-// and the provenance (the command line names each run's outputs).
-nlohmann::json without_cost(nlohmann::json report) {
-  if (report.is_object() && report.contains("results")) return without_cost(report["results"]);
-  if (report.is_array()) {
-    for (auto& r : report) r = without_cost(r);
-  } else if (report.is_object()) {
-    for (const char* key : {"wall_seconds", "episodes_per_second", "threads", "ranks"}) report.erase(key);
-    for (auto& [key, value] : report.items()) value = without_cost(value);
-  }
-  return report;
 }
 
 Args outputs(const ScratchDir& dir, const std::string& tag) {
