@@ -3,7 +3,6 @@
 // search time against y0 (reproduce/reproduction_scaling.hpp); a table on stdout, JSON and the
 // plotting script's scaling.csv on request.
 #include <algorithm>
-#include <cstdlib>
 #include <functional>
 #include <iostream>
 #include <limits>
@@ -123,14 +122,6 @@ reproduce::ScalingOptions scaling_options(const ScalingCommandOptions& o) {
   };
   try {
     s.validate();
-    if (s.axis == "y0") {
-      for (const int y : s.y0) {
-        if (std::abs(x0) > y) {
-          throw std::invalid_argument("no patch reaches (" + std::to_string(x0) + ", " + std::to_string(y) +
-                                      "): |x0| must not exceed y0");
-        }
-      }
-    }
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }

@@ -120,7 +120,7 @@ void ScalingOptions::validate() const {
   for (const int y : y0) {
     if (y < 1) throw std::invalid_argument("every y0 must be >= 1 (downwind of the source), got " + std::to_string(y));
     if (!seen.insert(y).second) throw std::invalid_argument("y0 " + std::to_string(y) + " is given twice");
-    if (!scenario_at && std::abs(x0) > y) {
+    if (axis == "y0" && std::abs(x0) > y) {
       throw std::invalid_argument("no patch reaches (" + std::to_string(x0) + ", " + std::to_string(y) +
                                   "): |x0| must not exceed y0");
     }

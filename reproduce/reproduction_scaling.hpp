@@ -61,7 +61,7 @@ struct ScalingOptions {
   // The episodes at the i-th y0.
   std::uint64_t episodes_at(std::size_t i) const { return episodes_per_y0.empty() ? episodes : episodes_per_y0.at(i); }
   // Throws std::invalid_argument naming what is wrong: no y0, a y0 < 1, a y0 given twice,
-  // |x0| > y0 on the lattice's own axis (no patch reaches the start), episodes < 1 (or episodes_per_y0 not one
+  // |x0| > y0 on the axis y0 (no patch reaches the start), episodes < 1 (or episodes_per_y0 not one
   // count >= 1 per y0), max_steps < 1.
   void validate() const;
 };
