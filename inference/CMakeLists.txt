@@ -6,6 +6,7 @@ olfsearch_module(inference
     isotropic_likelihood.cpp
     move_evaluation.cpp
     far_field.cpp
+    stranding_odds.cpp
     entropy_kernel.cpp
     distance_look.cpp
     windy_likelihood.cpp

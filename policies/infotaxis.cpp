@@ -30,8 +30,11 @@ InfotaxisPolicy::InfotaxisPolicy() {
                        "moves stranding more posterior mass than this are ruled out (1 = no cap)"});
   parameters_.declare({"strand_budget", 1.0, 0.0, 1.0,
                        "posterior mass the episode's moves may strand in all; a move overspending it is ruled out (1 = none)"});
+  parameters_.declare({"strand_odds", 1.0, 0.0, 1.0,
+                       "a move is ruled out while a row it strands keeps a Bayes factor above this against the episode's prior: "
+                       "at most this chance of stranding a source at any distance (1 = no rule)"});
   parameters_.declare({"stall_gain", 1e-3, 0.0, 10.0,
-                       "under a spent strand budget, a move teaching fewer nats than this gives way to a step toward the row's nearest live cell"});
+                       "under a spent strand budget or strand_odds, a move teaching fewer nats than this gives way to a step toward the row's nearest live cell"});
   parameters_.declare({"distance_weight", 0.0, 0.0, 10.0,
                        "nats added per expected step from the destination to a reachable source"});
   parameters_.declare({"horizon", 1.0, 1.0, 4.0,
@@ -43,7 +46,8 @@ InfotaxisPolicy::InfotaxisPolicy() {
 }
 
 InfotaxisPolicy::Settings InfotaxisPolicy::settings() const {
-  return {get("strand_price"), get("strand_cap"), get("strand_budget"), get("stall_gain"), get("distance_weight"),
+  return {get("strand_price"), get("strand_cap"), get("strand_budget"), get("strand_odds"), get("stall_gain"),
+          get("distance_weight"),
           static_cast<int>(get("horizon")), get("discount"), get("entropy_tolerance")};
 }
 
@@ -63,14 +67,18 @@ void InfotaxisPolicy::reset(const EpisodeStart& start) {
   world_ = start.world;
   scores_.clear();
   spent_ = 0.0;
+  prior_rows_ = {};
 }
 
 Decision InfotaxisPolicy::act(const Knowledge& k) {
   if (k.posterior == nullptr) throw std::logic_error("infotaxis needs the posterior");
   world_ = k.world;
   const Settings s = settings();
+  if (s.strand_odds < 1.0 && prior_rows_.empty())
+    prior_rows_ = inference::RowMasses::of(inference::BeliefView::of(*k.posterior));
   best_value(inference::BeliefView::of(*k.posterior), k.position, s.horizon, s, &scores_, &chosen_);
-  spent_ += scores_[chosen_].newly_stranded;
+  const Scored& made = scores_[chosen_];
+  if (!(s.strand_odds < 1.0 && made.stranding_factor <= s.strand_odds)) spent_ += made.newly_stranded;
   return Decision::go(scores_[chosen_].move);
 }
 
@@ -86,7 +94,9 @@ double InfotaxisPolicy::best_value(const inference::BeliefView& b, plume::Site f
   // The budget rules the move actually made, so only the root of the tree spends it.
   const bool root = scores != nullptr;
   const bool budgeted = root && s.strand_budget < 1.0;
-  const bool strands = s.strand_price > 0.0 || s.strand_cap < 1.0 || budgeted;
+  // Like the budget, the odds rule governs the move made, not the lookahead's moves.
+  const bool odds_ruled = root && s.strand_odds < 1.0;
+  const bool strands = s.strand_price > 0.0 || s.strand_cap < 1.0 || budgeted || odds_ruled;
   const double already = budgeted ? inference::stranded_mass(b, *world_, from) : 0.0;
   // Rounding in the sums must not rule out a move that strands nothing new.
   const double left = s.strand_budget - spent_ + 1e-12;
@@ -110,16 +120,21 @@ double InfotaxisPolicy::best_value(const inference::BeliefView& b, plume::Site f
     // Re-read after every deeper level: growing looks_ there moves it.
     inference::MoveLook& look = looks_[level * moves.size() + move];
 
-    Scored x{m, dest, 0.0, look.expected_entropy, 0.0, true};
+    Scored x{.move = m, .destination = dest, .expected_entropy = look.expected_entropy};
     double cost = look.expected_entropy;
     if (strands) {
       x.stranded = inference::stranded_mass(b, *world_, dest);
       cost += s.strand_price * x.stranded;
       x.allowed = x.stranded <= s.strand_cap;
-      if (budgeted) {
-        x.newly_stranded = std::max(0.0, x.stranded - already);
-        x.allowed = x.allowed && x.newly_stranded <= left;
-      }
+      if (budgeted) x.newly_stranded = std::max(0.0, x.stranded - already);
+      if (odds_ruled) x.stranding_factor = inference::worst_stranding_factor(b, prior_rows_, *world_, from, dest);
+      // With both rules a move may pass either: the budget pays for what the odds rule
+      // would not allow, and only then is spent (see act()).
+      const bool within_budget = x.newly_stranded <= left;
+      const bool within_odds = x.stranding_factor <= s.strand_odds;
+      if (budgeted && odds_ruled) x.allowed = x.allowed && (within_odds || within_budget);
+      else if (budgeted) x.allowed = x.allowed && within_budget;
+      else if (odds_ruled) x.allowed = x.allowed && within_odds;
     }
     if (s.distance_weight > 0.0) cost += s.distance_weight * inference::expected_steps(b, *world_, dest).mean_steps;
 
@@ -197,7 +212,7 @@ double InfotaxisPolicy::best_value(const inference::BeliefView& b, plume::Site f
     const double vb = any_allowed ? out[best].value : out[best].stranded;
     if (better(vi, vb)) best = i;
   }
-  if (budgeted) {
+  if (budgeted || odds_ruled) {
     const std::size_t sweep = sweep_move(b, from, t, out, best, s);
     if (sweep < out.size()) best = sweep;
   }
@@ -205,7 +220,7 @@ double InfotaxisPolicy::best_value(const inference::BeliefView& b, plume::Site f
   return out[best].value;
 }
 
-// The budget's stall: every move out of the row would overspend, and the move chosen
+// The stall of a strand rule (budget or odds): every move out of the row is ruled out, and the move chosen
 // teaches (almost) nothing, typically outside the plume with the row's own mass
 // unresolved: the planner would stay, or pace between visited cells, for ever. Only
 // visiting the row's live cells resolves that mass, so the planner steps along the row

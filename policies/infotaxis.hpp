@@ -22,8 +22,18 @@
 //                    rate wherever the search starts; 1 = no budget. Moves that strand
 //                    nothing new (crosswind, stay) are always within it. Only the move made
 //                    spends it: a lookahead tree prices stranding, it does not budget it.
-//   stall_gain       the budget's stall guard: once every move out of the row would
-//                    overspend, a chosen move that teaches fewer nats than this gives way
+//   strand_odds      a move is ruled out when some row it newly strands still has a Bayes
+//                    factor above this against the prior the episode started from (its
+//                    odds now over its odds then; inference/stranding_odds.hpp). By
+//                    Ville's inequality a source of any given row is then stranded with
+//                    probability at most strand_odds under the model, at every distance and
+//                    for any depth of prior, where strand_budget bounds only the average
+//                    over the prior's rows; 1 = no such rule. With strand_budget < 1 too, a
+//                    move passes if it meets either rule, and spends the budget only when it
+//                    does not meet this one: a source of a given row is then stranded with
+//                    probability at most strand_odds plus what the budget spent on that row.
+//   stall_gain       the stall guard of strand_budget and strand_odds: once every move out
+//                    of the row is ruled out, a chosen move that teaches fewer nats than this gives way
 //                    to a step along the row toward its nearest live cell (only visits
 //                    resolve the row's own mass, which blocks the way upwind); 0 = no guard.
 //   distance_weight  nats added per expected step from the destination to a reachable
@@ -48,6 +58,7 @@
 #include <vector>
 
 #include "inference/move_evaluation.hpp"
+#include "inference/stranding_odds.hpp"
 #include "policies/policy.hpp"
 #include "inference/posterior.hpp"
 #include "plume/world.hpp"
@@ -79,7 +90,8 @@ class InfotaxisPolicy final : public Policy {
     double expected_entropy = 0.0;
     double stranded = 0.0;        // all the mass out of reach from the destination
     double newly_stranded = 0.0;  // the part of it still in reach before the move
-    bool allowed = true;  // false when strand_cap or strand_budget rules it out
+    double stranding_factor = 0.0;  // the largest Bayes factor of a row it newly strands
+    bool allowed = true;  // false when strand_cap, strand_budget or strand_odds rules it out
   };
   const std::vector<Scored>& last_scores() const { return scores_; }
   // The index in last_scores() of the move chosen.
@@ -92,6 +104,7 @@ class InfotaxisPolicy final : public Policy {
     double strand_price = 0.0;
     double strand_cap = 1.0;
     double strand_budget = 1.0;
+    double strand_odds = 1.0;
     double stall_gain = 1e-3;
     double distance_weight = 0.0;
     int horizon = 1;
@@ -129,6 +142,8 @@ class InfotaxisPolicy final : public Policy {
   std::vector<Scored> scores_;
   std::size_t chosen_ = 0;
   double spent_ = 0.0;
+  // Row masses of the posterior at the episode's first decision, for strand_odds.
+  inference::RowMasses prior_rows_;
   const plume::World* world_ = nullptr;
 };
 

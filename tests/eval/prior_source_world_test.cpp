@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <map>
 
@@ -130,6 +131,59 @@ TEST(PriorSourceScenario, HoldsTheStrandBudgetsBoundOnTheMissRate) {
   EXPECT_TRUE(plausible(budgeted)) << budgeted << " misses of " << kEpisodes;
   const std::uint64_t plain = misses("infotaxis");
   EXPECT_FALSE(plausible(plain)) << plain << " misses of " << kEpisodes;
+}
+
+// The odds rule's bound holds for the sources of each distance, not only on average: a
+// source of row rho is stranded with probability at most beta whatever rho
+// (inference/stranding_odds.hpp, Ville's inequality). Episodes are grouped by the row
+// of their drawn source (the episode's stream gives it: its first draw is the contact),
+// near (at most kNear rows upwind of the searcher) and far, and each group's miss count
+// must pass the budget test's Binomial check at 1e-3 (two groups: 2e-3 in all). The strand
+// budget of the same size, which bounds only the average over the rows, strands the near
+// sources more often than that: it must break the check on the near group, so that the
+// test can fail.
+TEST(PriorSourceScenario, HoldsTheStrandOddsBoundForTheSourcesOfEachDistance) {
+  constexpr std::uint64_t kEpisodes = 1500;
+  constexpr std::uint64_t kSeed = 13;
+  constexpr double kBeta = 0.05;
+  constexpr int kNear = 5;
+  const plume::Site start{0, 10};
+  const Scenario s = make_lattice_scenario(prior_source_config(start, 30));
+  const auto registry = policies::builtin_registry();
+  EvaluatorOptions options;
+  options.seed = kSeed;
+  options.threads = 2;
+  struct Counts {
+    std::uint64_t episodes = 0;
+    std::uint64_t misses = 0;
+  };
+  const auto by_distance = [&](const std::string& spec) {
+    const Evaluation e = evaluate(s, *registry.create(spec), kEpisodes, options);
+    std::array<Counts, 2> groups{};  // near, far
+    for (const EpisodeRecord& r : e.records) {
+      plume::Rng rng = plume::stream_for(kSeed, r.index);
+      const plume::Start first = s.world->first_contact(rng);
+      const bool near = first.searcher.y - first.source.y <= kNear;
+      Counts& g = groups[near ? 0 : 1];
+      ++g.episodes;
+      g.misses += r.found() ? 0 : 1;
+      // The source drawn here is the episode's: no search is shorter than its rows.
+      if (r.found()) EXPECT_GE(r.steps, first.searcher.y - first.source.y);
+    }
+    return groups;
+  };
+  const auto plausible = [&](const Counts& g) {
+    if (g.misses == 0) return true;
+    const boost::math::binomial_distribution<double> bound(static_cast<double>(g.episodes), kBeta);
+    return boost::math::cdf(boost::math::complement(bound, static_cast<double>(g.misses - 1))) >= 1e-3;
+  };
+  const auto odds = by_distance("infotaxis:strand_odds=0.05,distance_weight=0.03");
+  for (const Counts& g : odds) {
+    ASSERT_GT(g.episodes, 100u);
+    EXPECT_TRUE(plausible(g)) << g.misses << " misses of " << g.episodes;
+  }
+  const auto budget = by_distance("infotaxis:strand_budget=0.05,distance_weight=0.03");
+  EXPECT_FALSE(plausible(budget[0])) << budget[0].misses << " misses of " << budget[0].episodes << " near sources";
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 # tests of inference/ (one binary per source file under test)
-foreach(unit likelihood lattice_likelihood posterior posterior_predictive far_field row_prior)
+foreach(unit likelihood lattice_likelihood posterior posterior_predictive far_field row_prior
+             stranding_odds)
   olfsearch_test(inference_${unit}_test SOURCES ${unit}_test.cpp
                  DEPENDS olfsearch::inference olfsearch_test_support)
 endforeach()

@@ -340,6 +340,41 @@ TEST(Infotaxis, StrandBudgetBoundsWhatTheSearchStrandsAndSoItsStrandingRate) {
   EXPECT_LE(static_cast<double>(stranded) / kSearches, kBudget + 4.0 * sd);
 }
 
+// strand_odds rules out a move while a row it strands keeps a Bayes factor above the
+// setting (inference/stranding_odds.hpp gives the factor); with a budget beside it a move
+// passes either rule, and only a move the odds rule does not pass spends the budget.
+TEST(Infotaxis, StrandOddsRulesOutMovesByTheirRowsFactorAndSparesTheBudget) {
+  const BayesianSearches model;
+  constexpr double kOdds = 0.05;
+  constexpr double kBudget = 0.01;
+  InfotaxisPolicy p;
+  p.set("strand_odds", kOdds);
+  p.set("strand_budget", kBudget);
+  int ruled_out = 0;
+  int passed_by_odds = 0;  // moves upwind that strand mass the budget could not pay for
+  for (int i = 0; i < 200; ++i) {
+    const auto check = [&](const InfotaxisPolicy& q, double spent_before) {
+      const auto& scores = q.last_scores();
+      const auto& chosen = scores[q.last_choice()];
+      for (const auto& x : scores) {
+        if (x.move.dy() == 0) EXPECT_EQ(x.stranding_factor, 0.0) << "a move along the row strands no row";
+        const bool by_odds = x.stranding_factor <= kOdds;
+        const bool by_budget = spent_before + x.newly_stranded <= kBudget + 1e-12;
+        EXPECT_EQ(x.allowed, by_odds || by_budget);
+        ruled_out += x.allowed ? 0 : 1;
+        passed_by_odds += x.move.dy() != 0 && by_odds && !by_budget ? 1 : 0;
+      }
+      EXPECT_TRUE(chosen.allowed);
+      const double spends = chosen.stranding_factor <= kOdds ? 0.0 : chosen.newly_stranded;
+      EXPECT_DOUBLE_EQ(q.budget_spent(), spent_before + spends);
+    };
+    model.run(p, 300 + static_cast<std::uint64_t>(i), check);
+    EXPECT_LE(p.budget_spent(), kBudget + 1e-12);
+  }
+  EXPECT_GT(ruled_out, 0) << "the rules never bound";
+  EXPECT_GT(passed_by_odds, 0) << "the odds rule never let a move through that the budget refused";
+}
+
 // With nothing left to spend, a move upwind out of a row that holds mass is ruled out;
 // when the move chosen then teaches less than stall_gain, the planner steps along its row
 // toward the row's nearest live cell instead (the only way to resolve that mass). Whether
