@@ -77,8 +77,7 @@ Decision InfotaxisPolicy::act(const Knowledge& k) {
   if (s.strand_odds < 1.0 && prior_rows_.empty())
     prior_rows_ = inference::RowMasses::of(inference::BeliefView::of(*k.posterior));
   best_value(inference::BeliefView::of(*k.posterior), k.position, s.horizon, s, &scores_, &chosen_);
-  const Scored& made = scores_[chosen_];
-  if (!(s.strand_odds < 1.0 && made.stranding_factor <= s.strand_odds)) spent_ += made.newly_stranded;
+  spent_ += scores_[chosen_].newly_stranded;
   return Decision::go(scores_[chosen_].move);
 }
 
@@ -128,8 +127,9 @@ double InfotaxisPolicy::best_value(const inference::BeliefView& b, plume::Site f
       x.allowed = x.stranded <= s.strand_cap;
       if (budgeted) x.newly_stranded = std::max(0.0, x.stranded - already);
       if (odds_ruled) x.stranding_factor = inference::worst_stranding_factor(b, prior_rows_, *world_, from, dest);
-      // With both rules a move may pass either: the budget pays for what the odds rule
-      // would not allow, and only then is spent (see act()).
+      // With both rules a move may pass either: while the budget can pay it rules as
+      // alone, and once it cannot, the odds rule still lets a move out of a row whose
+      // evidence says it is empty, instead of the stall guard's creep.
       const bool within_budget = x.newly_stranded <= left;
       const bool within_odds = x.stranding_factor <= s.strand_odds;
       if (budgeted && odds_ruled) x.allowed = x.allowed && (within_odds || within_budget);

@@ -29,9 +29,10 @@
 //                    probability at most strand_odds under the model, at every distance and
 //                    for any depth of prior, where strand_budget bounds only the average
 //                    over the prior's rows; 1 = no such rule. With strand_budget < 1 too, a
-//                    move passes if it meets either rule, and spends the budget only when it
-//                    does not meet this one: a source of a given row is then stranded with
-//                    probability at most strand_odds plus what the budget spent on that row.
+//                    move passes if it meets either rule, and every move made spends the
+//                    budget (which may then run over): the budget rules while it can pay,
+//                    and then the odds rule alone. A source of a given row is stranded with
+//                    probability at most strand_odds plus that of the budget leaving its row.
 //   stall_gain       the stall guard of strand_budget and strand_odds: once every move out
 //                    of the row is ruled out, a chosen move that teaches fewer nats than this gives way
 //                    to a step along the row toward its nearest live cell (only visits
@@ -96,7 +97,8 @@ class InfotaxisPolicy final : public Policy {
   const std::vector<Scored>& last_scores() const { return scores_; }
   // The index in last_scores() of the move chosen.
   std::size_t last_choice() const { return chosen_; }
-  // The strand budget this episode's moves have spent so far.
+  // The strand budget this episode's moves have spent so far (with strand_odds beside it,
+  // possibly more than the budget).
   double budget_spent() const { return spent_; }
 
  private:

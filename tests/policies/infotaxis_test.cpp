@@ -342,8 +342,8 @@ TEST(Infotaxis, StrandBudgetBoundsWhatTheSearchStrandsAndSoItsStrandingRate) {
 
 // strand_odds rules out a move while a row it strands keeps a Bayes factor above the
 // setting (inference/stranding_odds.hpp gives the factor); with a budget beside it a move
-// passes either rule, and only a move the odds rule does not pass spends the budget.
-TEST(Infotaxis, StrandOddsRulesOutMovesByTheirRowsFactorAndSparesTheBudget) {
+// passes either rule, and every move made spends the budget.
+TEST(Infotaxis, StrandOddsRulesOutMovesByTheirRowsFactorBesideTheBudget) {
   const BayesianSearches model;
   constexpr double kOdds = 0.05;
   constexpr double kBudget = 0.01;
@@ -365,11 +365,9 @@ TEST(Infotaxis, StrandOddsRulesOutMovesByTheirRowsFactorAndSparesTheBudget) {
         passed_by_odds += x.move.dy() != 0 && by_odds && !by_budget ? 1 : 0;
       }
       EXPECT_TRUE(chosen.allowed);
-      const double spends = chosen.stranding_factor <= kOdds ? 0.0 : chosen.newly_stranded;
-      EXPECT_DOUBLE_EQ(q.budget_spent(), spent_before + spends);
+      EXPECT_DOUBLE_EQ(q.budget_spent(), spent_before + chosen.newly_stranded);
     };
     model.run(p, 300 + static_cast<std::uint64_t>(i), check);
-    EXPECT_LE(p.budget_spent(), kBudget + 1e-12);
   }
   EXPECT_GT(ruled_out, 0) << "the rules never bound";
   EXPECT_GT(passed_by_odds, 0) << "the odds rule never let a move through that the budget refused";
