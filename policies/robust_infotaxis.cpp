@@ -8,6 +8,8 @@ RobustInfotaxisPolicy::RobustInfotaxisPolicy() {
     if (spec.name == "strand_price") spec.default_value = kStrandPrice;
     if (spec.name == "distance_weight") spec.default_value = kDistanceWeight;
     if (spec.name == "strand_budget") spec.default_value = kStrandBudget;
+    if (spec.name == "strand_odds") spec.default_value = kStrandOdds;
+    if (spec.name == "entropy_tolerance") spec.default_value = kEntropyTolerance;
     parameters_.declare(spec);
   }
 }

@@ -1,6 +1,7 @@
 # tests of policies/ (one binary per source file under test)
 olfsearch_test(policies_infotaxis_test SOURCES infotaxis_test.cpp DEPENDS olfsearch::policies)
 olfsearch_test(policies_infotaxis_bounded_test SOURCES infotaxis_bounded_test.cpp DEPENDS olfsearch::policies)
+olfsearch_test(policies_robust_infotaxis_test SOURCES robust_infotaxis_test.cpp DEPENDS olfsearch::eval)
 foreach(unit parameters registry passive cone pruned max_likelihood)
   olfsearch_test(policies_${unit}_test SOURCES ${unit}_test.cpp DEPENDS olfsearch::policies)
 endforeach()
