@@ -38,6 +38,7 @@ namespace {
 struct ReproduceOptions {
   std::string out = "out";
   bool quick = false;
+  std::vector<std::string> only;  // experiment names; empty: every one
   unsigned threads = 0;
   std::uint64_t seed = kDefaultSeed;
   std::string checkpoint;  // empty: none
@@ -129,7 +130,8 @@ void prepare_output(const std::filesystem::path& out) {
 }
 
 void run_reproduce(const ReproduceOptions& o, const CommandContext& command) {
-  const reproduce::ReproductionPlan plan = o.quick ? reproduce::ReproductionPlan::quick() : reproduce::ReproductionPlan::full();
+  reproduce::ReproductionPlan plan = o.quick ? reproduce::ReproductionPlan::quick() : reproduce::ReproductionPlan::full();
+  plan.only = o.only;
   reproduce::ExperimentContext context;
   context.out = o.out;
   context.provenance = provenance(command, "reproduce");
@@ -139,12 +141,14 @@ void run_reproduce(const ReproduceOptions& o, const CommandContext& command) {
   context.log = &std::cout;
   prepare_output(context.out);
   // The plan and the seed fix every run of the reproduction, in order.
-  const auto runner =
-      open_runner("reproduce", {{"plan", plan.name}, {"seed", context.seed}}, o.checkpoint, o.db);
+  nlohmann::json job = {{"plan", plan.name}, {"seed", context.seed}};
+  if (!plan.only.empty()) job["only"] = plan.only;  // so a selection resumes only its own checkpoint
+  const auto runner = open_runner("reproduce", job, o.checkpoint, o.db);
   context.runner = runner.get();
 
   std::cout << "olfsearch reproduce (" << plan.name << " plan): expected about "
             << reproduce::format_number(plan.expected_minutes, 2) << " minutes on 2 cores"
+            << (plan.only.empty() ? "" : " for every experiment (this run: " + CLI::detail::join(plan.only, ",") + ")")
             << (o.quick ? "" : " (use --quick for a small run)") << "; data goes to " << context.out.string()
             << " as each experiment finishes" << std::endl;
   const auto started = std::chrono::steady_clock::now();
@@ -175,6 +179,9 @@ void add_reproduce_command(CLI::App& app, const CommandContext& context) {
       "reproduce", "Run every experiment of the paper: data (CSV, JSON), figures (PNG, SVG) and report.md");
   command->add_option("--out", options->out, "Output directory (created if absent)")->capture_default_str();
   command->add_flag("--quick", options->quick, "The small plan (minutes, what `make run` runs) instead of the full one");
+  command->add_option("--only", options->only, "Run only these experiments (comma-separated names), at the plan's sizes")
+      ->delimiter(',')
+      ->check(CLI::IsMember(reproduce::ReproductionPlan::experiment_names()));
   add_threads_option(*command, options->threads);
   command->add_option("--seed", options->seed, "Run seed of every experiment")
       ->capture_default_str()

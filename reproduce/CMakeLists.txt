@@ -12,6 +12,7 @@ olfsearch_module(reproduce
     reproduction_windy.cpp
     reproduction_exact.cpp
     reproduction_filament.cpp
+    reproduction_deep_prior.cpp
     reproduction_report.cpp
     reproduction.cpp
   DEPENDS

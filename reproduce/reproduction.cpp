@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "reproduce/reproduction.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -203,6 +204,7 @@ ReproductionPlan ReproductionPlan::quick() {
   p.exact.scaling_medians = true;  // the row sweep's pmf from (0, 100): about a second
   p.exact.scaling_episodes = 1000;
   p.filament.episodes = 1000;
+  p.deep_prior.episodes = 3;  // robust-infotaxis on the 800-row prior: about a second an episode
   p.expected_minutes = 1.0;  // measured: 17 s of experiments, 11 s of figures
   return p;
 }
@@ -234,6 +236,7 @@ ReproductionPlan ReproductionPlan::full() {
   p.exact.y0 = {25, 50, 100, 200, 400, 800};
   p.exact.scaling_episodes = 4000;
   p.filament.episodes = 5000;
+  p.deep_prior.episodes = 1000;
   p.expected_minutes = 20.0;  // measured: 17 minutes of experiments, 1 of figures
   return p;
 }
@@ -252,33 +255,70 @@ std::string write_run_info(const ReproductionPlan& plan, const ExperimentContext
   return file.commit();
 }
 
+namespace {
+
+struct Step {
+  std::string name;   // the experiment's ExperimentResult::name, what plan.only names
+  std::string title;  // for the log
+  std::function<ExperimentResult()> run;
+};
+
+std::vector<Step> steps_of(const ReproductionPlan& plan, const ExperimentContext& context) {
+  return {
+      {"fig1", "Fig. 1 (plume)", [&] { return plume_figure(plan.plume, context); }},
+      {"fig2", "Fig. 2 (cone)", [&] { return cone_figure(plan.cone, context); }},
+      {"fig3", "Fig. 3 (trajectories)", [&] { return trajectory_figure(plan.trajectories, context); }},
+      {"fig4", "Fig. 4 (histograms)", [&] { return histogram_figure(plan.histograms, context); }},
+      {"x0", "x0 dependence", [&] { return x0_figure(plan.x0, context); }},
+      {"tradeoff", "pruned trade-off", [&] { return tradeoff_figure(plan.tradeoff, context); }},
+      {"scaling", "scaling with y0", [&] { return scaling_figure(plan.scaling, context); }},
+      {"exact", "exact laws", [&] { return exact_claims(plan.exact, context); }},
+      {"windy", "counterturning in open space", [&] { return windy_claims(plan.windy, context); }},
+      {"filament", "counterturning on the filament plume", [&] { return filament_claims(plan.filament, context); }},
+      {"deep_prior", "Fig. 4 on a deep prior", [&] { return deep_prior_figure(plan.deep_prior, context); }},
+  };
+}
+
+}  // namespace
+
+std::vector<std::string> ReproductionPlan::experiment_names() {
+  // The steps' closures are never called here, so the local plan and context they refer
+  // to may end with this function.
+  const ReproductionPlan plan;
+  const ExperimentContext context;
+  std::vector<std::string> names;
+  for (const Step& step : steps_of(plan, context)) names.push_back(step.name);
+  return names;
+}
+
 std::vector<ExperimentResult> reproduce(const ReproductionPlan& plan, const ExperimentContext& context,
                                         const ExperimentDone& done) {
+  std::vector<Step> steps;
+  for (Step& step : steps_of(plan, context)) {
+    if (plan.only.empty() || std::find(plan.only.begin(), plan.only.end(), step.name) != plan.only.end()) {
+      steps.push_back(std::move(step));
+    }
+  }
+  const std::vector<std::string> known = ReproductionPlan::experiment_names();
+  for (const std::string& name : plan.only) {
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw std::invalid_argument("no experiment is named '" + name + "' (known: " + list + ")");
+    }
+  }
   write_run_info(plan, context);
-  using Step = std::pair<std::string, std::function<ExperimentResult()>>;
-  const std::vector<Step> steps = {
-      {"Fig. 1 (plume)", [&] { return plume_figure(plan.plume, context); }},
-      {"Fig. 2 (cone)", [&] { return cone_figure(plan.cone, context); }},
-      {"Fig. 3 (trajectories)", [&] { return trajectory_figure(plan.trajectories, context); }},
-      {"Fig. 4 (histograms)", [&] { return histogram_figure(plan.histograms, context); }},
-      {"x0 dependence", [&] { return x0_figure(plan.x0, context); }},
-      {"pruned trade-off", [&] { return tradeoff_figure(plan.tradeoff, context); }},
-      {"scaling with y0", [&] { return scaling_figure(plan.scaling, context); }},
-      {"exact laws", [&] { return exact_claims(plan.exact, context); }},
-      {"counterturning in open space", [&] { return windy_claims(plan.windy, context); }},
-      {"counterturning on the filament plume", [&] { return filament_claims(plan.filament, context); }},
-  };
   std::vector<ExperimentResult> results;
   for (std::size_t i = 0; i < steps.size(); ++i) {
-    context.say("[" + std::to_string(i + 1) + "/" + std::to_string(steps.size()) + "] " + steps[i].first);
+    context.say("[" + std::to_string(i + 1) + "/" + std::to_string(steps.size()) + "] " + steps[i].title);
     const auto started = std::chrono::steady_clock::now();
     try {
-      results.push_back(steps[i].second());
+      results.push_back(steps[i].run());
     } catch (const std::exception& e) {
       // A failed experiment is a result too: the others still run, and the report says why.
       ExperimentResult failed;
-      failed.name = steps[i].first;
-      failed.title = steps[i].first;
+      failed.name = steps[i].name;
+      failed.title = steps[i].title;
       failed.notes.push_back(std::string("failed: ") + e.what());
       failed.wall_seconds = seconds_since(started);
       results.push_back(std::move(failed));

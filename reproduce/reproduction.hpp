@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "eval/exact_evaluator.hpp"
+#include "reproduce/reproduction_deep_prior.hpp"
 #include "reproduce/reproduction_scaling.hpp"
 #include "reproduce/reproduction_support.hpp"
 #include "reproduce/reproduction_filament.hpp"
@@ -138,21 +139,27 @@ struct ReproductionPlan {
   WindyClaimsOptions windy;  // the continuous-space claims (eval/reproduction_windy.hpp)
   ExactClaimsOptions exact;
   FilamentClaimsOptions filament;  // the same claims on the filament plume (reproduce/reproduction_filament.hpp)
-  double expected_minutes = 0.0;  // measured on 2 shared cores
+  DeepPriorFigureOptions deep_prior;  // Fig. 4 on a prior that does not know the distance (reproduce/reproduction_deep_prior.hpp)
+  // The experiments to run, by name (experiment_names()); empty: every one.
+  std::vector<std::string> only;
+  double expected_minutes = 0.0;  // measured on 2 shared cores, every experiment
 
   // `olfsearch reproduce --quick` (and `make run`): every experiment, small.
   static ReproductionPlan quick();
   // The full run of docs/reproduction.md.
   static ReproductionPlan full();
+  // Every experiment's name (ExperimentResult::name), in the order reproduce() runs them.
+  static std::vector<std::string> experiment_names();
 };
 
 // Called after each experiment with every result so far.
 using ExperimentDone = std::function<void(const std::vector<ExperimentResult>&)>;
 
-// Runs every experiment of `plan` in a fixed order (the cheap figures first, the scaling
-// last); writes run_info.csv first, and report.md and reproduction.json after each
+// Runs every experiment of `plan` (or those plan.only names) in a fixed order (the cheap
+// figures first, the scaling later); writes run_info.csv first, and report.md and reproduction.json after each
 // experiment. An experiment that throws is recorded as a result with the error in its
-// notes, and the run goes on to the next.
+// notes, and the run goes on to the next. Throws std::invalid_argument, before anything
+// runs, for a name in plan.only that is no experiment's.
 std::vector<ExperimentResult> reproduce(const ReproductionPlan& plan, const ExperimentContext& context,
                                         const ExperimentDone& done = {});
 

@@ -47,6 +47,7 @@ POLICY_STYLE = {  # colour and line style per policy, so a policy looks the same
     "pruned": ("tab:green", "-."),
     "max-likelihood": ("tab:orange", ":"),
     "infotaxis": ("tab:purple", (0, (5, 1, 1, 1))),
+    "robust-infotaxis": ("tab:brown", "-"),
 }
 PAPER_EXPONENT_TEXT = {1.5: "3/2", 1.25: "5/4", 7.0 / 6.0: "7/6"}
 
@@ -184,6 +185,19 @@ def load_fig4(source):
     return {"histograms": histograms, "fits": fits, "exact": exact}
 
 
+def load_deep_prior(source):
+    histograms = source.table("deep_prior_histograms", {
+        "policy": "str", "start_x": "float", "start_y": "float", "prior": "str", "prior_depth": "int",
+        "bin_lo": "float", "bin_hi": "float", "density": "float"})
+    try:
+        summary = source.table("deep_prior_summary", {
+            "policy": "str", "start_x": "float", "start_y": "float", "prior": "str", "prior_depth": "int",
+            "episodes": "int", "found": "int", "mean": "float"})
+    except Missing:
+        summary = []
+    return {"histograms": histograms, "summary": summary}
+
+
 def load_scaling(source):
     points = source.table("scaling", {
         "policy": "str", "y0": "float", "median": "float", "median_lo": "float",
@@ -233,7 +247,8 @@ def load_exact_exponents(source):
 # --------------------------------------------------------------------------- helpers
 
 def style(policy):
-    return POLICY_STYLE.get(policy, ("black", "-"))
+    """The policy's colour and line style, by its name (a spec's parameters dropped)."""
+    return POLICY_STYLE.get(policy.split(":")[0], ("black", "-"))
 
 
 def group(rows, *keys):
@@ -433,6 +448,51 @@ def plot_fig4(data, out_dir):
         axis.set_title(f"{'abcdefgh'[index % 8]}) start ({sx:g}, {sy:g})")
         axis.legend(fontsize=LEGEND_SIZE)
     return save(figure, out_dir, "fig4_histograms")
+
+
+def plot_deep_prior(data, out_dir):
+    """Fig. 4's panels (t rho(t) on a log time axis) for each start (columns) and each prior
+    (rows: a depth fixed for every start, then the default 2 y0), one line per policy."""
+    summary = {(r["policy"], r["start_x"], r["start_y"], r["prior"]): r for r in data["summary"]}
+    priors = group(data["histograms"], "prior", "prior_depth")
+    kinds = list(dict.fromkeys(kind for kind, _ in priors))
+    starts = list(group(data["histograms"], "start_x", "start_y"))
+    figure, axes = plt.subplots(len(kinds), len(starts), figsize=(4.6 * len(starts) + 0.6, 3.6 * len(kinds)),
+                                squeeze=False, sharex=True, sharey=True)
+    # The time axis spans the bins that hold an episode (the empty ones from t = 1 up say nothing).
+    held = [r for r in data["histograms"] if r["density"] > 0]
+    if held:
+        axes[0][0].set_xlim(min(r["bin_lo"] for r in held) / 1.25, max(r["bin_hi"] for r in held) * 1.25)
+    for (kind, depth), rows in priors.items():
+        r = kinds.index(kind)
+        for (sx, sy), start_rows in group(rows, "start_x", "start_y").items():
+            c = starts.index((sx, sy))
+            axis = axes[r][c]
+            for (policy,), bins in group(start_rows, "policy").items():
+                bins = sorted(bins, key=lambda b: b["bin_lo"])
+                lo, hi, density = column(bins, "bin_lo"), column(bins, "bin_hi"), column(bins, "density")
+                if (lo <= 0).any():
+                    raise Malformed(f"deep_prior_histograms: a bin of {policy} starts at t <= 0, "
+                                    "which a log time axis cannot show")
+                per_log = density * (hi - lo) / np.log(hi / lo)  # as Fig. 4: probability per unit ln t
+                colour, line_style = style(policy)
+                label = policy
+                row = summary.get((policy, sx, sy, kind))
+                if row is not None:
+                    label += f": mean {row['mean']:.4g}, misses {row['episodes'] - row['found']}/{row['episodes']}"
+                axis.stairs(per_log, np.append(lo, hi[-1]), color=colour, linestyle=line_style, label=label)
+            prior = f"prior {depth} rows (every start)" if kind == "fixed" else f"prior 2 y0 = {depth} rows"
+            axis.set_title(f"{'abcdefgh'[(r * len(starts) + c) % 8]}) start ({sx:g}, {sy:g}), {prior}",
+                           fontsize=10)
+            axis.set_xscale("log")
+            axis.legend(fontsize=LEGEND_SIZE - 1)
+    for axis in axes[-1]:
+        axis.set_xlabel("search time t (steps)")
+    for axis in axes.flat:
+        plain_log_ticks(axis.xaxis, axis.get_xlim())
+    for row in axes:
+        row[0].set_ylabel(r"$t\,\rho(t)$ (per unit $\ln t$)")
+    return save(figure, out_dir, "deep_prior_histograms")
 
 
 STATISTIC_LABEL = {"median": "median search time", "mean": "mean search time",
@@ -654,6 +714,7 @@ def figures(diffusivity):
         "fig2": lambda s, d: plot_fig2(load_fig2(s), diffusivity, d),
         "fig3": lambda s, d: plot_fig3(load_fig3(s), diffusivity, d),
         "fig4": lambda s, d: plot_fig4(load_fig4(s), d),
+        "deep_prior": lambda s, d: plot_deep_prior(load_deep_prior(s), d),
         "scaling": lambda s, d: plot_scaling(load_scaling(s), d),
         "x0_dependence": lambda s, d: plot_x0_dependence(load_x0_dependence(s), diffusivity, d),
         "pruned_tradeoff": lambda s, d: plot_pruned_tradeoff(load_pruned_tradeoff(s), d),

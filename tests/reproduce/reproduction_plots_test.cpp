@@ -54,9 +54,12 @@ TEST(ReproductionPlots, TheScriptDrawsEveryFigureFromATinyRun) {
   plan.exact.scaling_episodes = 20;
   plan.filament.episodes = 10;
   plan.filament.max_steps = 300;
+  plan.deep_prior = {.starts = {{0, 10}, {2, 10}}, .policies = {"cone", "pruned", "robust-infotaxis"},
+                     .prior_depths = {40, 0}, .episodes = 20, .max_steps = 20000};
   const auto results = reproduce(plan, context);
-  // The paper's seven, the exact laws, and counterturning's claims on the windy benchmark and the filament plume.
-  ASSERT_EQ(results.size(), 10u);
+  // The paper's seven, the exact laws, counterturning's claims on the windy benchmark and the
+  // filament plume, and Fig. 4 on a deep prior.
+  ASSERT_EQ(results.size(), 11u);
   for (const ExperimentResult& r : results) EXPECT_FALSE(r.files.empty()) << r.name << " failed: " << r.notes.back();
 
   const std::string script = OLFSEARCH_PLOTS_SCRIPT;
@@ -66,7 +69,7 @@ TEST(ReproductionPlots, TheScriptDrawsEveryFigureFromATinyRun) {
   EXPECT_EQ(status, 0) << "see " << (context.out / "plots.log");
   for (const char* figure :
        {"fig1_plume", "fig2_cone", "fig3_trajectories", "fig4_histograms", "scaling", "x0_dependence",
-        "pruned_tradeoff", "exact_exponents"}) {
+        "pruned_tradeoff", "exact_exponents", "deep_prior_histograms"}) {
     EXPECT_TRUE(std::filesystem::exists(context.out / "figures" / (std::string(figure) + ".png"))) << figure;
     EXPECT_TRUE(std::filesystem::exists(context.out / "figures" / (std::string(figure) + ".svg"))) << figure;
   }
