@@ -237,7 +237,9 @@ ReproductionPlan ReproductionPlan::full() {
   p.exact.scaling_episodes = 4000;
   p.filament.episodes = 5000;
   p.deep_prior.episodes = 1000;
-  p.expected_minutes = 20.0;  // measured: 17 minutes of experiments, 1 of figures
+  // measured: 17 minutes of experiments, 1 of figures; and the deep-prior figure's, scaled
+  // from 200 episodes per start (robust-infotaxis on the 800-row prior: 0.9-1.3 episodes a second)
+  p.expected_minutes = 55.0;
   return p;
 }
 

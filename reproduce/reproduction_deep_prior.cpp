@@ -8,9 +8,11 @@
 #include <memory>
 #include <set>
 #include <stdexcept>
+#include <vector>
 
 #include "policies/registry.hpp"
 #include "stats/report.hpp"
+#include "stats/statistics.hpp"
 
 namespace olfsearch::reproduce {
 
@@ -126,12 +128,36 @@ std::vector<std::string> write_files(const std::vector<Cell>& cells, const DeepP
   return {histograms.commit(), summary.commit(), episodes.commit(), write_json_file(context, "deep_prior.json", json)};
 }
 
-// The verdict on `a` against `b` by their means' 95% intervals (over found episodes).
-std::string speed_verdict(const stats::SearchTimeStatistics& a, const stats::SearchTimeStatistics& b) {
-  if (a.count < 2 || b.count < 2) return "not measured (fewer than 2 found)";
-  if (a.mean_ci.hi < b.mean_ci.lo) return "faster (the means' 95% intervals are apart)";
-  if (a.mean_ci.lo > b.mean_ci.hi) return "slower (the means' 95% intervals are apart)";
-  return "not resolved (the means' 95% intervals overlap)";
+// On common episodes the paired difference is the sharper comparison: the steps `reference`
+// took minus the steps `other` took, episode by episode, over the episodes both found.
+struct PairedDifference {
+  std::size_t pairs = 0;
+  double mean = 0.0;
+  stats::Interval ci;  // Student t, 95%
+};
+PairedDifference paired_difference(const eval::Evaluation& reference, const eval::Evaluation& other) {
+  std::vector<double> differences;
+  for (std::size_t i = 0; i < reference.records.size() && i < other.records.size(); ++i) {
+    const eval::EpisodeRecord& a = reference.records[i];
+    const eval::EpisodeRecord& b = other.records[i];
+    if (a.index != b.index) throw std::logic_error("deep-prior figure: the runs' records are not the same episodes");
+    if (a.found() && b.found()) differences.push_back(static_cast<double>(a.steps - b.steps));
+  }
+  PairedDifference d;
+  d.pairs = differences.size();
+  if (differences.empty()) return d;
+  double sum = 0.0;
+  for (const double x : differences) sum += x;
+  d.mean = sum / static_cast<double>(differences.size());
+  d.ci = stats::mean_interval(differences);
+  return d;
+}
+
+std::string paired_verdict(const PairedDifference& d) {
+  if (d.pairs < 2) return "not measured (fewer than 2 episodes found by both)";
+  if (d.ci.lo > 0.0) return "faster (paired 95% interval above 0)";
+  if (d.ci.hi < 0.0) return "slower (paired 95% interval below 0)";
+  return "not resolved (paired 95% interval holds 0)";
 }
 
 void add_findings(const std::vector<Cell>& cells, ExperimentResult& r) {
@@ -152,13 +178,18 @@ void add_findings(const std::vector<Cell>& cells, ExperimentResult& r) {
     if (cone == nullptr || &c == cone) continue;
     const stats::Summary& s = c.report.summary;
     const stats::Summary& k = cone->report.summary;
-    std::snprintf(text, sizeof text, "mean %s vs %s: %.2fx cone's speed; misses %llu vs %llu of %llu",
+    const PairedDifference d = paired_difference(cone->report.evaluation, c.report.evaluation);
+    std::snprintf(text, sizeof text,
+                  "mean %s vs %s: %.2fx cone's speed; cone's steps minus its, episode by episode: %s [%s, %s] "
+                  "over %zu found by both; misses %llu vs %llu of %llu",
                   format_number(s.search_time.mean, 4).c_str(), format_number(k.search_time.mean, 4).c_str(),
-                  k.search_time.mean / s.search_time.mean, static_cast<unsigned long long>(s.misses.total()),
-                  static_cast<unsigned long long>(k.misses.total()), static_cast<unsigned long long>(s.episodes));
+                  k.search_time.mean / s.search_time.mean, format_number(d.mean, 3).c_str(),
+                  format_number(d.ci.lo, 3).c_str(), format_number(d.ci.hi, 3).c_str(), d.pairs,
+                  static_cast<unsigned long long>(s.misses.total()), static_cast<unsigned long long>(k.misses.total()),
+                  static_cast<unsigned long long>(s.episodes));
     r.findings.push_back({c.label + " against cone from " + site_text(c.start) + ", " + prior_text(c.depth, c.rows) +
                               ", same episodes",
-                          "-", text, speed_verdict(s.search_time, k.search_time)});
+                          "-", text, paired_verdict(d)});
   }
   // What a known distance buys: each policy's deepest fixed prior against the 2 y0 one.
   for (const Cell& known : cells) {
@@ -181,12 +212,16 @@ void add_findings(const std::vector<Cell>& cells, ExperimentResult& r) {
     }
     const stats::Summary& d = deep->report.summary;
     const stats::Summary& k = known.report.summary;
-    std::snprintf(text, sizeof text, "mean %s -> %s, misses %.4f -> %.4f (%s -> %s)",
+    const PairedDifference p = paired_difference(deep->report.evaluation, known.report.evaluation);
+    std::snprintf(text, sizeof text,
+                  "mean %s -> %s (steps saved, episode by episode: %s [%s, %s] over %zu found under both), misses "
+                  "%.4f -> %.4f (%s -> %s)",
                   format_number(d.search_time.mean, 4).c_str(), format_number(k.search_time.mean, 4).c_str(),
-                  d.miss_rate, k.miss_rate, misses_text(d.misses).c_str(), misses_text(k.misses).c_str());
+                  format_number(p.mean, 3).c_str(), format_number(p.ci.lo, 3).c_str(), format_number(p.ci.hi, 3).c_str(),
+                  p.pairs, d.miss_rate, k.miss_rate, misses_text(d.misses).c_str(), misses_text(k.misses).c_str());
     r.findings.push_back({known.label + " from " + site_text(known.start) + ": prior " + std::to_string(deep->rows) +
                               " rows -> 2 y0 = " + std::to_string(known.rows) + " rows (what a known distance buys)",
-                          "-", text, speed_verdict(k.search_time, d.search_time)});
+                          "-", text, paired_verdict(p)});
   }
 }
 

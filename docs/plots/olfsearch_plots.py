@@ -463,6 +463,7 @@ def plot_deep_prior(data, out_dir):
     held = [r for r in data["histograms"] if r["density"] > 0]
     if held:
         axes[0][0].set_xlim(min(r["bin_lo"] for r in held) / 1.25, max(r["bin_hi"] for r in held) * 1.25)
+    top = 0.0
     for (kind, depth), rows in priors.items():
         r = kinds.index(kind)
         for (sx, sy), start_rows in group(rows, "start_x", "start_y").items():
@@ -485,7 +486,9 @@ def plot_deep_prior(data, out_dir):
             axis.set_title(f"{'abcdefgh'[(r * len(starts) + c) % 8]}) start ({sx:g}, {sy:g}), {prior}",
                            fontsize=10)
             axis.set_xscale("log")
-            axis.legend(fontsize=LEGEND_SIZE - 1)
+            axis.legend(fontsize=LEGEND_SIZE - 1, loc="upper left")
+            top = max(top, axis.get_ylim()[1])
+    axes[0][0].set_ylim(0.0, 1.4 * top)  # room for the legends above the peaks
     for axis in axes[-1]:
         axis.set_xlabel("search time t (steps)")
     for axis in axes.flat:
