@@ -238,7 +238,7 @@ ReproductionPlan ReproductionPlan::full() {
   p.filament.episodes = 5000;
   p.deep_prior.episodes = 1000;
   // measured: 17 minutes of experiments, 1 of figures; and the deep-prior figure's, scaled
-  // from 200 episodes per start (robust-infotaxis on the 800-row prior: 0.9-1.3 episodes a second)
+  // from 500 episodes per start (robust-infotaxis on the 800-row prior: about 1 episode a second)
   p.expected_minutes = 55.0;
   return p;
 }
