@@ -135,7 +135,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"ReproduceMalformedThreads", {"reproduce", "--quick", "--out", "DIR", "--threads", "two"}},
         BadInput{"ReproduceMalformedSeed", {"reproduce", "--quick", "--out", "DIR", "--seed", "1.5"}},
         BadInput{"ReproduceUnwritableOut", {"reproduce", "--quick", "--out", "/proc/olfsearch-cannot-be-here"}},
-        BadInput{"ReproduceUnknownOption", {"reproduce", "--fast"}}),
+        BadInput{"ReproduceUnknownOption", {"reproduce", "--fast"}},
+        BadInput{"ReproduceUnknownExperiment", {"reproduce", "--quick", "--out", "DIR", "--only", "deep_prior,fig9"}}),
     [](const ::testing::TestParamInfo<BadInput>& info) { return info.param.name; });
 
 }  // namespace
