@@ -32,8 +32,6 @@ namespace {
 // variant must pick its own): two SSE2 registers per quantity, or one AVX register. The
 // arithmetic lane by lane is the same whatever R. The lanes persist from row to row and
 // are combined once, at the end.
-constexpr int kMostFusedTables = 7;
-
 using Vec2 = double __attribute__((vector_size(2 * sizeof(double))));
 using Vec4 = double __attribute__((vector_size(4 * sizeof(double))));
 template <int R>
@@ -341,14 +339,25 @@ void add_row_sums(const Kernels& k, const SharedRow& row, EntropySums* sums) {
 
 }  // namespace
 
-EntropySumsStore::EntropySumsStore(int destinations, int tables)
-    : quantities_(tables + 2),
-      lanes_(static_cast<std::size_t>(destinations * quantities_ * kLanes), 0.0),
-      tail_(static_cast<std::size_t>(destinations * quantities_), 0.0),
-      sums_(static_cast<std::size_t>(destinations)) {
+EntropySumsStore::EntropySumsStore(int destinations, int tables) : quantities_(tables + 2) {
+  const auto n = static_cast<std::size_t>(destinations) * static_cast<std::size_t>(quantities_);
+  if (destinations <= kMostDestinations && n <= kInlineQuantities) {
+    lanes_ = inline_lanes_.data();
+    tail_ = inline_tail_.data();
+    sums_ = inline_sums_.data();
+  } else {
+    more_lanes_.resize(n * kLanes);
+    more_tail_.resize(n);
+    more_sums_.resize(static_cast<std::size_t>(destinations));
+    lanes_ = more_lanes_.data();
+    tail_ = more_tail_.data();
+    sums_ = more_sums_.data();
+  }
+  std::fill(lanes_, lanes_ + n * kLanes, 0.0);
+  std::fill(tail_, tail_ + n, 0.0);
   for (int d = 0; d < destinations; ++d) {
-    sums_[static_cast<std::size_t>(d)] = {lanes_.data() + static_cast<std::size_t>(d * quantities_ * kLanes),
-                                          tail_.data() + static_cast<std::size_t>(d * quantities_)};
+    sums_[d] = {lanes_ + static_cast<std::size_t>(d * quantities_ * kLanes),
+                tail_ + static_cast<std::size_t>(d * quantities_)};
   }
 }
 

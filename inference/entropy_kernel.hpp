@@ -18,6 +18,7 @@
 // see summed apart from those only some see, whatever the variant), so the sums are bit
 // for bit the same whichever variant runs: results do not depend on the machine (tested).
 
+#include <array>
 #include <cstddef>
 #include <string_view>
 #include <vector>
@@ -66,19 +67,38 @@ struct EntropySums {
   double* tail = nullptr;   // tables + 2
 };
 
-// Storage for the sums of `destinations` destinations over `tables` tables, zeroed.
+// The most tables the fused sums cover (a likelihood of up to 8 outcomes: one is derived);
+// more take a table-by-table path.
+constexpr int kMostFusedTables = 7;
+
+// Storage for the sums of `destinations` destinations over `tables` tables, zeroed. Held
+// in the object itself up to kMostDestinations destinations and kMostFusedTables tables
+// (every built-in world), so that a look allocates nothing: on the standard isotropic grid
+// a whole decision takes about 2 us, of which each allocation and release took some 40 ns.
+// Not copyable (the sums point into the object).
 class EntropySumsStore {
  public:
   EntropySumsStore(int destinations, int tables);
-  EntropySums* sums() { return sums_.data(); }
+  EntropySumsStore(const EntropySumsStore&) = delete;
+  EntropySumsStore& operator=(const EntropySumsStore&) = delete;
+  EntropySums* sums() { return sums_; }
   // Destination d's sum of quantity q, its lanes combined in a fixed order, then its tail.
   double total(int d, int q) const;
 
  private:
+  static constexpr std::size_t kInlineQuantities =
+      static_cast<std::size_t>(kMostDestinations) * static_cast<std::size_t>(kMostFusedTables + 2);
   int quantities_;
-  std::vector<double> lanes_;
-  std::vector<double> tail_;
-  std::vector<EntropySums> sums_;
+  double* lanes_ = nullptr;
+  double* tail_ = nullptr;
+  EntropySums* sums_ = nullptr;
+  std::array<double, kInlineQuantities * kLanes> inline_lanes_;
+  std::array<double, kInlineQuantities> inline_tail_;
+  std::array<EntropySums, kMostDestinations> inline_sums_;
+  // Only beyond the inline sizes.
+  std::vector<double> more_lanes_;
+  std::vector<double> more_tail_;
+  std::vector<EntropySums> more_sums_;
 };
 
 // sums[d] accumulates destination d's sums. Throws std::invalid_argument for more than

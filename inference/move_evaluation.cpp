@@ -346,14 +346,30 @@ void look_at(const BeliefView& b, const BeliefTotals& t, std::span<const plume::
 
 namespace {
 
-// The outcomes an expected entropy sums, in order: every one but the complement c.
-std::vector<int> summed_outcomes(int outcomes, int c) {
-  std::vector<int> summed;
-  for (int k = 0; k < outcomes; ++k) {
-    if (k != c) summed.push_back(k);
+// The outcomes an expected entropy sums, in order: every one but the complement c. Held
+// inline (no allocation per look) up to the fused kernels' table count; beyond, in `more`.
+struct SummedOutcomes {
+  std::array<int, kernels::kMostFusedTables> inline_k{};
+  std::vector<int> more;
+  int count = 0;
+
+  SummedOutcomes(int outcomes, int c) {
+    if (outcomes - 1 > kernels::kMostFusedTables) more.reserve(static_cast<std::size_t>(outcomes));
+    for (int k = 0; k < outcomes; ++k) {
+      if (k == c) continue;
+      if (more.capacity() > 0) {
+        more.push_back(k);
+      } else {
+        inline_k[static_cast<std::size_t>(count)] = k;
+      }
+      ++count;
+    }
   }
-  return summed;
-}
+  int size() const { return count; }
+  int operator[](int i) const {
+    return more.empty() ? inline_k[static_cast<std::size_t>(i)] : more[static_cast<std::size_t>(i)];
+  }
+};
 
 // Adds to `sums` every destination's sums over the table runs of the belief: table row by
 // table row, with every destination at once. The destinations are neighbours, so each sees
@@ -363,7 +379,7 @@ std::vector<int> summed_outcomes(int outcomes, int c) {
 // weights it adds before reading the table, which halves the products.
 class TableRowWalk {
  public:
-  TableRowWalk(const BeliefView& b, std::span<const plume::Site> destinations, const std::vector<int>& summed,
+  TableRowWalk(const BeliefView& b, std::span<const plume::Site> destinations, const SummedOutcomes& summed,
                kernels::EntropySumsStore& sums, const FarFieldCut& cut)
       : b_(b),
         cut_(cut),
@@ -373,10 +389,12 @@ class TableRowWalk {
         rows_(static_cast<std::size_t>(box_.rows())),
         destinations_(destinations),
         sums_(sums),
-        tables_of_(summed.size()),
-        like_(summed.size()),
-        to_cell_(destinations.size()) {
-    for (std::size_t k = 0; k < summed.size(); ++k) tables_of_[k] = lik_.table(summed[k]);
+        tables_(summed.size()) {
+    if (tables_ > kernels::kMostFusedTables) {
+      more_tables_of_.resize(static_cast<std::size_t>(tables_));
+      more_like_.resize(static_cast<std::size_t>(tables_));
+    }
+    for (int k = 0; k < tables_; ++k) tables_of()[k] = lik_.table(summed[k]);
     for (std::size_t j = 0; j < destinations.size(); ++j) to_cell_[j] = to_cell_of(b, destinations[j]);
   }
 
@@ -492,10 +510,12 @@ class TableRowWalk {
   }
 
   void add(const inference::Likelihood::TableRow& table_row, bool paired) {
-    for (std::size_t k = 0; k < like_.size(); ++k) like_[k] = tables_of_[k] + table_row.offset;
-    const kernels::SharedRow row{like_.data(),
+    const double* const* tables_of = this->tables_of();
+    const double** like = this->like();
+    for (int k = 0; k < tables_; ++k) like[k] = tables_of[k] + table_row.offset;
+    const kernels::SharedRow row{like,
                                  lik_.outcome_entropy_table() + table_row.offset,
-                                 static_cast<int>(like_.size()),
+                                 tables_,
                                  static_cast<int>(destinations_.size()),
                                  w_of_.data(),
                                  lo_.data(),
@@ -517,38 +537,60 @@ class TableRowWalk {
   std::size_t rows_;
   std::span<const plume::Site> destinations_;
   kernels::EntropySumsStore& sums_;
-  std::vector<const double*> tables_of_;
-  std::vector<const double*> like_;
-  std::vector<int> to_cell_;
+  // Per summed outcome, its table, and its row being summed; inline up to the fused
+  // kernels' count (no allocation per look), beyond in the vectors.
+  int tables_;
+  std::array<const double*, kernels::kMostFusedTables> tables_of_{};
+  std::array<const double*, kernels::kMostFusedTables> like_{};
+  std::vector<const double*> more_tables_of_;
+  std::vector<const double*> more_like_;
+  std::array<int, kernels::kMostDestinations> to_cell_{};
   std::vector<double> zeros_;
+
+  const double** tables_of() { return more_tables_of_.empty() ? tables_of_.data() : more_tables_of_.data(); }
+  const double** like() { return more_like_.empty() ? like_.data() : more_like_.data(); }
   std::array<const double*, kernels::kMostDestinations> w_of_{};
   std::array<const double*, kernels::kMostDestinations> mirror_of_{};
   std::array<std::ptrdiff_t, kernels::kMostDestinations> lo_{};
   std::array<std::ptrdiff_t, kernels::kMostDestinations> hi_{};
 };
 
-void add_table_rows(const BeliefView& b, std::span<const plume::Site> destinations, const std::vector<int>& summed,
+void add_table_rows(const BeliefView& b, std::span<const plume::Site> destinations, const SummedOutcomes& summed,
                     kernels::EntropySumsStore& sums, const FarFieldCut& cut) {
   TableRowWalk(b, destinations, summed, sums, cut).run();
 }
 
 // Destination j's look from its sums: the complement outcome, the cells outside the
 // tables' support and the destination's own cell added, raw sums turned into probabilities.
+// What every destination's finish shares, computed once per look rather than once per
+// destination (the logarithms were a tenth of a decision on the standard isotropic grid).
+struct SharedFinish {
+  double log_scale = 0.0;
+  double h_dest = 0.0;  // the entropy of the observation at the destination's own cell
+
+  SharedFinish(const BeliefView& b, const inference::Likelihood& lik) : log_scale(std::log(b.scale)) {
+    for (int k = 0; k < lik.outcome_count(); ++k) {
+      const double like_dest = lik.probability(k, {0, 0, 0});
+      if (like_dest > 0.0) h_dest -= like_dest * std::log(like_dest);
+    }
+  }
+};
+
 void finish_expected_entropy(const BeliefView& b, const BeliefTotals& t, plume::Site dest,
-                             const kernels::EntropySumsStore& sums, int j, const std::vector<int>& summed, int c,
-                             MoveLook& look) {
+                             const kernels::EntropySumsStore& sums, int j, const SummedOutcomes& summed, int c,
+                             const SharedFinish& shared, MoveLook& look) {
   const auto& lik = b.shape->likelihood();
   const int outcomes = lik.outcome_count();
   auto& a = look.p_outcome;
   a.assign(static_cast<std::size_t>(outcomes), 0.0);
   look.entropy_after.clear();
-  const int q = static_cast<int>(summed.size());
+  const int q = summed.size();
   const double w_in = sums.total(j, q);
   const double wh_in = sums.total(j, q + 1);
   double summed_weight = 0.0;
   for (int k = 0; k < q; ++k) {
     const double a_k = sums.total(j, k);
-    a[static_cast<std::size_t>(summed[static_cast<std::size_t>(k)])] = a_k;
+    a[static_cast<std::size_t>(summed[k])] = a_k;
     summed_weight += a_k;
   }
   a[static_cast<std::size_t>(c)] = w_in - summed_weight;
@@ -562,18 +604,13 @@ void finish_expected_entropy(const BeliefView& b, const BeliefTotals& t, plume::
   const DestinationCell d = destination_cell(b, dest);
   const double w_dest = d.weight;
   if (w_dest > 0.0) {
-    double h_dest = 0.0;
-    for (int k = 0; k < outcomes; ++k) {
-      const double like_dest = lik.probability(k, {0, 0, 0});
-      a[static_cast<std::size_t>(k)] -= w_dest * like_dest;
-      if (like_dest > 0.0) h_dest -= like_dest * std::log(like_dest);
-    }
-    b_total -= w_dest * (b.log_weights[d.cell] - h_dest);
+    for (int k = 0; k < outcomes; ++k) a[static_cast<std::size_t>(k)] -= w_dest * lik.probability(k, {0, 0, 0});
+    b_total -= w_dest * (b.log_weights[d.cell] - shared.h_dest);
   }
 
   // Raw sums -> probabilities: pi = c w, log pi = log w + log c.
   const double scale = b.scale;
-  const double log_scale = std::log(scale);
+  const double log_scale = shared.log_scale;
   double p_total = 0.0;
   double a_log_a = 0.0;
   for (double& p : a) {
@@ -597,12 +634,13 @@ void look_at_expected_entropy(const BeliefView& b, const BeliefTotals& t, std::s
   }
   const auto& lik = b.shape->likelihood();
   const int c = complement_outcome(lik);
-  const std::vector<int> summed = summed_outcomes(lik.outcome_count(), c);
+  const SummedOutcomes summed(lik.outcome_count(), c);
   // Destination j's sums of w L_k for the summed outcomes in order, of w, and of w H_obs.
-  kernels::EntropySumsStore sums(static_cast<int>(destinations.size()), static_cast<int>(summed.size()));
+  kernels::EntropySumsStore sums(static_cast<int>(destinations.size()), summed.size());
   add_table_rows(b, destinations, summed, sums, cut);
+  const SharedFinish shared(b, lik);
   for (std::size_t j = 0; j < destinations.size(); ++j) {
-    finish_expected_entropy(b, t, destinations[j], sums, static_cast<int>(j), summed, c, out[j]);
+    finish_expected_entropy(b, t, destinations[j], sums, static_cast<int>(j), summed, c, shared, out[j]);
   }
 }
 
