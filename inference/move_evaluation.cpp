@@ -429,16 +429,35 @@ class TableRowWalk {
     std::ptrdiff_t lo;
     std::ptrdiff_t n;
   };
-  [[gnu::always_inline]] Seen seen(std::size_t j, int ey, int ez, std::size_t table_offset) const {
+  // The table row (ey, ez) and the columns a look reads of it (the far field's, for a
+  // bounded look): the same for every destination, so found once per table row.
+  struct ReadRow {
+    inference::Likelihood::TableRow row;
+    inference::Likelihood::Columns columns;
+  };
+  [[gnu::always_inline]] ReadRow read_row(int ey, int ez) const {
+    if (!lik_.has_table_row(ey, ez)) return {};  // no columns: no destination sees it
+    const inference::Likelihood::TableRow row = lik_.table_row(ey, ez);
+    if (cut_.supports == nullptr) return {row, row.support};
+    const auto& tbox = lik_.box();
+    return {row, cut_.supports[static_cast<std::size_t>(ez - tbox.lo.z) * static_cast<std::size_t>(tbox.rows()) +
+                               static_cast<std::size_t>(ey - tbox.lo.y)]};
+  }
+
+  // (The same cells as table_run(), with the table row found once for all destinations.)
+  [[gnu::always_inline]] Seen seen(std::size_t j, int ey, int ez, const ReadRow& t) const {
     const int y = ey + destinations_[j].y;
     const int z = ez + destinations_[j].z;
     if (y < box_.lo.y || y > box_.hi.y || z < box_.lo.z || z > box_.hi.z) return {0, 0, 0};
     const std::size_t r = static_cast<std::size_t>(z - box_.lo.z) * rows_ + static_cast<std::size_t>(y - box_.lo.y);
     const auto seg = (*b_.segments)[r];
-    if (seg.hi < seg.lo) return {0, 0, 0};
     if (cut_.skipped_rows != nullptr && cut_.skipped_rows[r] != 0) return {0, 0, 0};
-    const TableRun run = table_run(lik_, seg, r, width_, {y, z}, destinations_[j], to_cell_[j], cut_.supports);
-    return {run.cell, static_cast<std::ptrdiff_t>(run.entry - table_offset), run.n};
+    const int to_cell = to_cell_[j];
+    const int i_lo = std::max(seg.lo, t.columns.lo + to_cell);
+    const int i_hi = std::min(seg.hi, t.columns.hi + to_cell);
+    if (i_hi < i_lo) return {0, 0, 0};  // also an empty row (seg.hi < seg.lo) or no columns
+    return {r * width_ + static_cast<std::size_t>(i_lo), static_cast<std::ptrdiff_t>(i_lo - to_cell),
+            static_cast<std::ptrdiff_t>(i_hi - i_lo + 1)};
   }
 
   void take(std::size_t j, Seen s, const double* mirror) {
@@ -455,10 +474,11 @@ class TableRowWalk {
 
   // Table row (ey, ez), each destination seeing it from one posterior row.
   void single_rows(int ey, int ez) {
-    const inference::Likelihood::TableRow table_row = lik_.table_row(ey, ez);
+    const ReadRow read = read_row(ey, ez);
+    const inference::Likelihood::TableRow& table_row = read.row;
     bool any = false;
     for (std::size_t j = 0; j < destinations_.size(); ++j) {
-      const Seen s = seen(j, ey, ez, table_row.offset);
+      const Seen s = seen(j, ey, ez, read);
       if (s.n == 0) {
         skip(j);
         continue;
@@ -473,14 +493,16 @@ class TableRowWalk {
   // the same columns gives them as a pair; one with a single row gives it with zeros; one
   // whose rows cover different columns gives its row at -e in a second, unpaired pass.
   void mirrored_rows(int e, int ez) {
-    const inference::Likelihood::TableRow up_row = lik_.table_row(e, ez);
-    const inference::Likelihood::TableRow down_row = lik_.table_row(-e, ez);
+    const ReadRow up_read = read_row(e, ez);
+    const ReadRow down_read = read_row(-e, ez);
+    const inference::Likelihood::TableRow& up_row = up_read.row;
+    const inference::Likelihood::TableRow& down_row = down_read.row;
     bool any = false;
     unsigned deferred = 0;  // bit j: destination j's row at -e waits for the second pass
     Seen below[kernels::kMostDestinations];
     for (std::size_t j = 0; j < destinations_.size(); ++j) {
-      const Seen up = seen(j, e, ez, up_row.offset);
-      const Seen down = seen(j, -e, ez, down_row.offset);
+      const Seen up = seen(j, e, ez, up_read);
+      const Seen down = seen(j, -e, ez, down_read);
       if (up.n > 0 && down.n > 0 && up.lo == down.lo && up.n == down.n) {
         take(j, up, b_.weights + down.cell);
       } else if (up.n > 0) {
