@@ -384,6 +384,11 @@ Isa fastest_isa() { return supported_isas().back(); }
 
 void add_entropy_sums(const SharedRow& row, EntropySums* sums) { add_row_sums(fastest_kernels(), row, sums); }
 
+RowSumsFunction row_sums_for(int tables) {
+  if (tables < 1 || tables > kMostFusedTables) return &table_by_table_sums;
+  return fastest_kernels().rows[static_cast<std::size_t>(tables - 1)];
+}
+
 void add_entropy_sums(Isa isa, const SharedRow& row, EntropySums* sums) {
   add_row_sums(checked_kernels(isa), row, sums);
 }

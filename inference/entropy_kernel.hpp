@@ -107,6 +107,13 @@ class EntropySumsStore {
 void add_entropy_sums(const SharedRow& row, EntropySums* sums);
 void add_entropy_sums(Isa isa, const SharedRow& row, EntropySums* sums);
 
+// The fastest variant's sums for rows of `tables` tables, chosen once: what a walk that
+// adds many rows of the same tables calls, without the choice and checks of
+// add_entropy_sums per row (a few percent of a decision on the standard isotropic grid).
+// The caller keeps row.tables == tables and row.destinations <= kMostDestinations.
+using RowSumsFunction = void (*)(const SharedRow& row, EntropySums* sums);
+RowSumsFunction row_sums_for(int tables);
+
 struct WeightRun {
   const double* w = nullptr;
   const double* log_w = nullptr;

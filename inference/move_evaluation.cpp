@@ -389,7 +389,8 @@ class TableRowWalk {
         rows_(static_cast<std::size_t>(box_.rows())),
         destinations_(destinations),
         sums_(sums),
-        tables_(summed.size()) {
+        tables_(summed.size()),
+        row_sums_(kernels::row_sums_for(tables_)) {
     if (tables_ > kernels::kMostFusedTables) {
       more_tables_of_.resize(static_cast<std::size_t>(tables_));
       more_like_.resize(static_cast<std::size_t>(tables_));
@@ -543,7 +544,7 @@ class TableRowWalk {
                                  lo_.data(),
                                  hi_.data(),
                                  paired ? mirror_of_.data() : nullptr};
-    kernels::add_entropy_sums(row, sums_.sums());
+    row_sums_(row, sums_.sums());  // destinations <= kMostDestinations: checked by the look
   }
 
   const double* zeros() {
@@ -562,6 +563,7 @@ class TableRowWalk {
   // Per summed outcome, its table, and its row being summed; inline up to the fused
   // kernels' count (no allocation per look), beyond in the vectors.
   int tables_;
+  kernels::RowSumsFunction row_sums_;
   std::array<const double*, kernels::kMostFusedTables> tables_of_{};
   std::array<const double*, kernels::kMostFusedTables> like_{};
   std::vector<const double*> more_tables_of_;
@@ -589,12 +591,22 @@ void add_table_rows(const BeliefView& b, std::span<const plume::Site> destinatio
 struct SharedFinish {
   double log_scale = 0.0;
   double h_dest = 0.0;  // the entropy of the observation at the destination's own cell
+  // The outcomes' probabilities there, up to the fused kernels' alphabet (beyond, asked of
+  // the likelihood).
+  std::array<double, kernels::kMostFusedTables + 1> like_dest{};
+  const inference::Likelihood& lik;
 
-  SharedFinish(const BeliefView& b, const inference::Likelihood& lik) : log_scale(std::log(b.scale)) {
+  SharedFinish(const BeliefView& b, const inference::Likelihood& likelihood)
+      : log_scale(std::log(b.scale)), lik(likelihood) {
     for (int k = 0; k < lik.outcome_count(); ++k) {
-      const double like_dest = lik.probability(k, {0, 0, 0});
-      if (like_dest > 0.0) h_dest -= like_dest * std::log(like_dest);
+      const double like = lik.probability(k, {0, 0, 0});
+      if (static_cast<std::size_t>(k) < like_dest.size()) like_dest[static_cast<std::size_t>(k)] = like;
+      if (like > 0.0) h_dest -= like * std::log(like);
     }
+  }
+  double like_at_dest(int k) const {
+    return static_cast<std::size_t>(k) < like_dest.size() ? like_dest[static_cast<std::size_t>(k)]
+                                                           : lik.probability(k, {0, 0, 0});
   }
 };
 
@@ -626,7 +638,7 @@ void finish_expected_entropy(const BeliefView& b, const BeliefTotals& t, plume::
   const DestinationCell d = destination_cell(b, dest);
   const double w_dest = d.weight;
   if (w_dest > 0.0) {
-    for (int k = 0; k < outcomes; ++k) a[static_cast<std::size_t>(k)] -= w_dest * lik.probability(k, {0, 0, 0});
+    for (int k = 0; k < outcomes; ++k) a[static_cast<std::size_t>(k)] -= w_dest * shared.like_at_dest(k);
     b_total -= w_dest * (b.log_weights[d.cell] - shared.h_dest);
   }
 

@@ -197,6 +197,30 @@ TEST(EntropyKernel, APairedRowSumsThePairedWeightsFirst) {
   }
 }
 
+// The function chosen once for a walk is the dispatched one's: the same sums, bit for bit,
+// for every fused table count and the table-by-table path beyond.
+TEST(EntropyKernel, TheRowSumsChosenOnceAddWhatTheDispatchedSumsAdd) {
+  for (int tables = 1; tables <= 9; ++tables) {
+    for (int destinations = 1; destinations <= 6; ++destinations) {
+      for (std::uint64_t seed = 0; seed < 10; ++seed) {
+        const Row row = random_row(tables, destinations, 37, seed + 7000 + 100 * static_cast<std::uint64_t>(tables));
+        EntropySumsStore dispatched(destinations, tables);
+        add_entropy_sums(row.shared(), dispatched.sums());
+        add_entropy_sums(row.shared(), dispatched.sums());
+        EntropySumsStore chosen(destinations, tables);
+        const RowSumsFunction f = row_sums_for(tables);
+        f(row.shared(), chosen.sums());
+        f(row.shared(), chosen.sums());
+        const Sums a = totals_of(dispatched, destinations, tables);
+        const Sums b = totals_of(chosen, destinations, tables);
+        EXPECT_EQ(a.a, b.a) << "tables " << tables << " seed " << seed;
+        EXPECT_EQ(a.w, b.w) << "tables " << tables << " seed " << seed;
+        EXPECT_EQ(a.wh, b.wh) << "tables " << tables << " seed " << seed;
+      }
+    }
+  }
+}
+
 TEST(EntropyKernel, RefusesMoreDestinationsThanItHolds) {
   const Row row = random_row(3, kMostDestinations + 1, 10, 1);
   EntropySumsStore store(kMostDestinations + 1, 3);
