@@ -476,6 +476,7 @@ class TableRowWalk {
   // Table row (ey, ez), each destination seeing it from one posterior row.
   void single_rows(int ey, int ez) {
     const ReadRow read = read_row(ey, ez);
+    if (read.columns.hi < read.columns.lo) return;  // all far field: no destination reads it
     const inference::Likelihood::TableRow& table_row = read.row;
     bool any = false;
     for (std::size_t j = 0; j < destinations_.size(); ++j) {
@@ -496,6 +497,8 @@ class TableRowWalk {
   void mirrored_rows(int e, int ez) {
     const ReadRow up_read = read_row(e, ez);
     const ReadRow down_read = read_row(-e, ez);
+    // Both rows all far field (most rows of a bounded look on a large grid): nothing to read.
+    if (up_read.columns.hi < up_read.columns.lo && down_read.columns.hi < down_read.columns.lo) return;
     const inference::Likelihood::TableRow& up_row = up_read.row;
     const inference::Likelihood::TableRow& down_row = down_read.row;
     bool any = false;
