@@ -32,32 +32,46 @@ namespace olfsearch::inference {
 struct BeliefView;
 
 // A belief's mass per row, kept by the row's coordinates so that it can be read after the
-// posterior's box has shrunk.
+// posterior's box has shrunk; optionally split, row by row, into `blocks` runs of columns
+// of equal mass (fixed once, from this belief), each a hypothesis of its own: the bound
+// above then holds for a source of each block, not only for one drawn from its whole row.
 class RowMasses {
  public:
   RowMasses() = default;
-  // Throws std::invalid_argument when the belief's total mass is not positive.
-  static RowMasses of(const BeliefView& b);
+  // Throws std::invalid_argument when the belief's total mass is not positive or blocks < 1.
+  static RowMasses of(const BeliefView& b, int blocks = 1);
 
   // The mass of row (y, z); 0 outside the rows the belief had.
   double at(int y, int z) const;
   bool empty() const { return mass_.empty(); }
+  int blocks() const { return blocks_; }
+
+  // Row (y, z)'s blocks: block j holds the columns [first_x[j], first_x[j + 1]) (the last
+  // one up to the row's end), with prior mass mass[j]. Empty outside the rows the belief had.
+  struct Blocks {
+    std::vector<int> first_x;
+    std::vector<double> mass;
+  };
+  const Blocks& blocks_of(int y, int z) const;
 
  private:
   int y_lo_ = 0;
   int z_lo_ = 0;
   int rows_ = 0;
   int slices_ = 0;
+  int blocks_ = 1;
   std::vector<double> mass_;
+  std::vector<Blocks> row_blocks_;  // empty when blocks_ == 1
 };
 
 // The Bayes factor above, from a row's prior and posterior masses: 0 when the posterior
 // mass is 0, infinity when the prior gave the row no mass and the posterior does.
 double row_bayes_factor(double prior_mass, double posterior_mass);
 
-// The largest Bayes factor, against `prior`, among the rows with live cells that a
-// searcher reaches from `from` but not from `destination` (World::can_reach asked at each
-// row's first live cell, as inference::stranded_mass does); 0 when the move strands none.
+// The largest Bayes factor, against `prior`, among the rows (or, when `prior` has blocks,
+// the blocks of the rows) with live cells that a searcher reaches from `from` but not from
+// `destination` (World::can_reach asked at each row's first live cell, as
+// inference::stranded_mass does); 0 when the move strands none.
 double worst_stranding_factor(const BeliefView& b, const RowMasses& prior, const plume::World& world,
                               plume::Site from, plume::Site destination);
 

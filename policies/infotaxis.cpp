@@ -33,6 +33,9 @@ InfotaxisPolicy::InfotaxisPolicy() {
   parameters_.declare({"strand_odds", 1.0, 0.0, 1.0,
                        "a move is ruled out while a row it strands keeps a Bayes factor above this against the episode's prior: "
                        "at most this chance of stranding a source at any distance (1 = no rule)"});
+  parameters_.declare({"strand_odds_blocks", 1.0, 1.0, 64.0,
+                       "strand_odds judges each row in this many runs of columns of equal prior mass, each its own "
+                       "hypothesis (1 = the whole row)", true});
   parameters_.declare({"stall_gain", 1e-3, 0.0, 10.0,
                        "under a spent strand budget or strand_odds, a move teaching fewer nats than this gives way to a step toward the row's nearest live cell"});
   parameters_.declare({"distance_weight", 0.0, 0.0, 10.0,
@@ -46,8 +49,8 @@ InfotaxisPolicy::InfotaxisPolicy() {
 }
 
 InfotaxisPolicy::Settings InfotaxisPolicy::settings() const {
-  return {get("strand_price"), get("strand_cap"), get("strand_budget"), get("strand_odds"), get("stall_gain"),
-          get("distance_weight"),
+  return {get("strand_price"), get("strand_cap"), get("strand_budget"), get("strand_odds"),
+          static_cast<int>(get("strand_odds_blocks")), get("stall_gain"), get("distance_weight"),
           static_cast<int>(get("horizon")), get("discount"), get("entropy_tolerance")};
 }
 
@@ -75,7 +78,7 @@ Decision InfotaxisPolicy::act(const Knowledge& k) {
   world_ = k.world;
   const Settings s = settings();
   if (s.strand_odds < 1.0 && prior_rows_.empty())
-    prior_rows_ = inference::RowMasses::of(inference::BeliefView::of(*k.posterior));
+    prior_rows_ = inference::RowMasses::of(inference::BeliefView::of(*k.posterior), s.strand_odds_blocks);
   best_value(inference::BeliefView::of(*k.posterior), k.position, s.horizon, s, &scores_, &chosen_);
   spent_ += scores_[chosen_].newly_stranded;
   return Decision::go(scores_[chosen_].move);

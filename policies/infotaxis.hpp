@@ -33,6 +33,10 @@
 //                    budget (which may then run over): the budget rules while it can pay,
 //                    and then the odds rule alone. A source of a given row is stranded with
 //                    probability at most strand_odds plus that of the budget leaving its row.
+//   strand_odds_blocks  strand_odds judges each row in this many runs of columns of equal
+//                    prior mass, each a hypothesis of its own, so that the bound holds for a
+//                    source of each run (a source far off the row's axis, in its tail, is
+//                    not covered by the whole row's bound); 1 = the whole row.
 //   stall_gain       the stall guard of strand_budget and strand_odds: once every move out
 //                    of the row is ruled out, a chosen move that teaches fewer nats than this gives way
 //                    to a step along the row toward its nearest live cell (only visits
@@ -107,6 +111,7 @@ class InfotaxisPolicy final : public Policy {
     double strand_cap = 1.0;
     double strand_budget = 1.0;
     double strand_odds = 1.0;
+    int strand_odds_blocks = 1;
     double stall_gain = 1e-3;
     double distance_weight = 0.0;
     int horizon = 1;

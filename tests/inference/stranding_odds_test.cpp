@@ -4,7 +4,9 @@
 // of a move against the same quantities summed from the cells.
 #include "inference/stranding_odds.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <limits>
 #include <memory>
 
@@ -92,6 +94,62 @@ TEST(WorstStrandingFactor, IsTheFactorOfTheRowAnUpwindMoveLeavesAndZeroAlongTheR
       EXPECT_EQ(factor, 0.0);
     }
   }
+}
+
+TEST(RowMasses, SplitEachRowIntoBlocksOfEqualMassThatCoverIt) {
+  const LatticeSearch s = search_without_hits();
+  constexpr int kBlocks = 4;
+  const RowMasses m = RowMasses::of(BeliefView::of(s.prior), kBlocks);
+  EXPECT_THROW(RowMasses::of(BeliefView::of(s.prior), 0), std::invalid_argument);
+  const auto& box = s.prior.box();
+  int split_rows = 0;
+  for (int y = box.lo.y; y <= box.hi.y; ++y) {
+    const RowMasses::Blocks& b = m.blocks_of(y, 0);
+    if (b.mass.empty()) continue;
+    ASSERT_EQ(b.first_x.size(), b.mass.size());
+    ASSERT_LE(b.mass.size(), static_cast<std::size_t>(kBlocks));
+    double total = 0.0;
+    double largest_cell = 0.0;
+    for (int x = box.lo.x; x <= box.hi.x; ++x) largest_cell = std::max(largest_cell, s.prior.mass({x, y}));
+    for (std::size_t j = 0; j < b.mass.size(); ++j) {
+      const int hi = j + 1 < b.mass.size() ? b.first_x[j + 1] - 1 : box.hi.x;
+      double cells = 0.0;
+      for (int x = b.first_x[j]; x <= hi; ++x) cells += s.prior.mass({x, y});
+      EXPECT_NEAR(b.mass[j], cells, 1e-12) << "row " << y << " block " << j;
+      total += b.mass[j];
+      // Each block but the last closes on the first cell that reaches its share, so it
+      // exceeds the share by less than one cell.
+      if (j + 1 < b.mass.size()) EXPECT_LT(b.mass[j], m.at(y, 0) / kBlocks + largest_cell + 1e-15);
+    }
+    EXPECT_NEAR(total, m.at(y, 0), 1e-12);
+    split_rows += b.mass.size() == static_cast<std::size_t>(kBlocks) ? 1 : 0;
+  }
+  EXPECT_GT(split_rows, 10) << "rows wide enough for four blocks are split into four";
+}
+
+TEST(WorstStrandingFactor, WithBlocksIsTheLargestFactorOfTheBlocksOfTheRowLeft) {
+  const LatticeSearch s = search_without_hits();
+  constexpr int kBlocks = 3;
+  const BeliefView b = BeliefView::of(s.now);
+  const RowMasses prior = RowMasses::of(BeliefView::of(s.prior), kBlocks);
+  const int y = s.position.y;
+  const RowMasses::Blocks& blocks = prior.blocks_of(y, 0);
+  ASSERT_EQ(blocks.mass.size(), static_cast<std::size_t>(kBlocks));
+  double expected = 0.0;
+  for (std::size_t j = 0; j < blocks.mass.size(); ++j) {
+    const int hi = j + 1 < blocks.mass.size() ? blocks.first_x[j + 1] - 1 : s.now.box().hi.x;
+    double now = 0.0;
+    for (int x = blocks.first_x[j]; x <= hi; ++x) now += s.now.mass({x, y});
+    expected = std::max(expected, row_bayes_factor(blocks.mass[j], now));
+  }
+  ASSERT_GT(expected, 0.0);
+  const Site up = s.world->apply(s.position, s.world->moves()[0]);
+  ASSERT_LT(up.y, y);
+  EXPECT_NEAR(worst_stranding_factor(b, prior, *s.world, s.position, up), expected, 1e-12 * expected);
+  // The searcher's path has taken mass from some columns and not others: the blocks see
+  // it, the whole row's factor averages it away.
+  const RowMasses whole = RowMasses::of(BeliefView::of(s.prior));
+  EXPECT_GT(expected, worst_stranding_factor(b, whole, *s.world, s.position, up));
 }
 
 }  // namespace

@@ -347,11 +347,13 @@ TEST(Infotaxis, StrandOddsRulesOutMovesByTheirRowsFactorBesideTheBudget) {
   const BayesianSearches model;
   constexpr double kOdds = 0.05;
   constexpr double kBudget = 0.01;
+  int ruled_out = 0;
+  int passed_by_odds = 0;  // moves upwind that strand mass the budget could not pay for
+  for (const int blocks : {1, 4}) {
   InfotaxisPolicy p;
   p.set("strand_odds", kOdds);
   p.set("strand_budget", kBudget);
-  int ruled_out = 0;
-  int passed_by_odds = 0;  // moves upwind that strand mass the budget could not pay for
+  p.set("strand_odds_blocks", blocks);
   for (int i = 0; i < 200; ++i) {
     const auto check = [&](const InfotaxisPolicy& q, double spent_before) {
       const auto& scores = q.last_scores();
@@ -368,6 +370,7 @@ TEST(Infotaxis, StrandOddsRulesOutMovesByTheirRowsFactorBesideTheBudget) {
       EXPECT_DOUBLE_EQ(q.budget_spent(), spent_before + chosen.newly_stranded);
     };
     model.run(p, 300 + static_cast<std::uint64_t>(i), check);
+  }
   }
   EXPECT_GT(ruled_out, 0) << "the rules never bound";
   EXPECT_GT(passed_by_odds, 0) << "the odds rule never let a move through that the budget refused";
