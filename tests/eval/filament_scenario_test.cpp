@@ -8,9 +8,8 @@
 
 #include "eval/evaluator.hpp"
 #include "eval/movie_scenario.hpp"
+#include "tests/eval/small_movie.hpp"
 #include "inference/measured_likelihood.hpp"
-#include "plume/filament_movie.hpp"
-#include "plume/movie_file.hpp"
 #include "policies/registry.hpp"
 #include "plume/world.hpp"
 
@@ -75,13 +74,7 @@ TEST(FilamentScenario, GivesTheSameRecordsWithOneAndTwoThreads) {
 }
 
 TEST(MovieScenario, GivesTheSameRecordsWithOneAndTwoThreads) {
-  const FilamentScenarioConfig f = small();
-  plume::Rng rng(2);
-  const auto path = scratch("movie.h5");
-  plume::write_movie(plume::record_filament_movie(f.plume, f.arena(), 300, rng), path.string());
-  MovieScenarioConfig c;
-  c.movie = path.string();
-  c.start = {0, 20, 0};
+  MovieScenarioConfig c = small_movie(small(), scratch("movie.h5"));
   c.max_steps = 150;
   const Scenario s = make_movie_scenario(c);
   const auto policy = policies::builtin_registry().create("max-likelihood");
@@ -129,13 +122,7 @@ TEST(FilamentScenario, EveryPosteriorPolicyRunsWithTheMeasuredTableAndWithTheIso
 
 // A movie's posterior on the windy formula at its measured transport and calibrated R.
 TEST(MovieScenario, EveryPosteriorPolicyRunsWithTheWindyFormula) {
-  const FilamentScenarioConfig f = small();
-  plume::Rng rng(2);
-  const auto path = scratch("windy_movie.h5");
-  plume::write_movie(plume::record_filament_movie(f.plume, f.arena(), 300, rng), path.string());
-  MovieScenarioConfig c;
-  c.movie = path.string();
-  c.start = {0, 20, 0};
+  MovieScenarioConfig c = small_movie(small(), scratch("windy_movie.h5"));
   c.max_steps = 40;
   c.belief.windy = WindyFormula{};
   const Scenario s = make_movie_scenario(c);
@@ -167,12 +154,7 @@ namespace {
 // and passive, which needs the lattice plume's hit directions, refuses them with a message.
 TEST(StatefulWorlds, RunEveryWindSteeredPolicyAndRefusePassive) {
   const FilamentScenarioConfig f = small();
-  plume::Rng rng(2);
-  const auto path = scratch("wind_movie.h5");
-  plume::write_movie(plume::record_filament_movie(f.plume, f.arena(), 300, rng), path.string());
-  MovieScenarioConfig m;
-  m.movie = path.string();
-  m.start = {0, 20, 0};
+  MovieScenarioConfig m = small_movie(f, scratch("wind_movie.h5"));
   m.max_steps = 150;
   const policies::Registry registry = policies::builtin_registry();
   for (const Scenario& s : {make_filament_scenario(f), make_movie_scenario(m)}) {

@@ -18,6 +18,7 @@
 #include "eval/evaluator.hpp"
 #include "eval/filament_scenario.hpp"
 #include "eval/movie_scenario.hpp"
+#include "tests/eval/small_movie.hpp"
 #include "plume/filament_movie.hpp"
 #include "plume/filament_world.hpp"
 #include "plume/isotropic_model.hpp"
@@ -214,13 +215,7 @@ std::filesystem::path scratch(const std::string& name) {
 }
 
 TEST(WindyFormula, OnAMovieTakesTheMeasuredTransportAndCalibratesRToTheStartsDetections) {
-  const FilamentScenarioConfig f = small();
-  plume::Rng rng(2);
-  const auto path = scratch("movie.h5");
-  plume::write_movie(plume::record_filament_movie(f.plume, f.arena(), 300, rng), path.string());
-  MovieScenarioConfig c;
-  c.movie = path.string();
-  c.start = {0, 20, 0};
+  MovieScenarioConfig c = small_movie(small(), scratch("movie.h5"));
   const auto world = make_movie_world(c);
   const plume::Movie& m = world->movie();
   const plume::Transport t = *world->transport();
