@@ -11,6 +11,7 @@ olfsearch_module(eval
     windy_formula.cpp
     filament_scenario.cpp
     movie_scenario.cpp
+    stored_scenario.cpp
     episode.cpp
     worker_pool.cpp
     evaluator.cpp

@@ -5,8 +5,11 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
+#include "run/announced_runs.hpp"
+#include "run/batch_runner.hpp"
 #include "run/distributed.hpp"
 #include "run/version.hpp"
 #include "policies/registry.hpp"
@@ -309,6 +312,15 @@ std::vector<ExperimentResult> reproduce(const ReproductionPlan& plan, const Expe
       throw std::invalid_argument("no experiment is named '" + name + "' (known: " + list + ")");
     }
   }
+  if (!run::is_output_process()) {
+    // The experiments' course depends on records only rank 0 holds: the other ranks serve
+    // its runs instead of following the experiments.
+    std::optional<run::BatchRunner> plain;
+    if (context.runner == nullptr) plain.emplace(run::BatchRequest{.command = "reproduce"});
+    run::serve_announced_runs(context.runner != nullptr ? *context.runner : *plain, policies::builtin_registry(),
+                              context.threads);
+    return {};
+  }
   write_run_info(plan, context);
   std::vector<ExperimentResult> results;
   for (std::size_t i = 0; i < steps.size(); ++i) {
@@ -316,6 +328,8 @@ std::vector<ExperimentResult> reproduce(const ReproductionPlan& plan, const Expe
     const auto started = std::chrono::steady_clock::now();
     try {
       results.push_back(steps[i].run());
+    } catch (const run::BatchError&) {
+      throw;  // the checkpoint or the store, which every later experiment would need too
     } catch (const std::exception& e) {
       // A failed experiment is a result too: the others still run, and the report says why.
       ExperimentResult failed;
@@ -335,6 +349,7 @@ std::vector<ExperimentResult> reproduce(const ReproductionPlan& plan, const Expe
                                                  " of " + std::to_string(steps.size()) + " experiments done)."});
     if (done) done(results);
   }
+  run::announce_end_of_runs();
   return results;
 }
 

@@ -8,7 +8,8 @@
 // to date after each; `olfsearch reproduce` adds the figures.
 //
 // Every evaluation goes through ExperimentContext::evaluate, i.e. across the ranks of an
-// MPI job when there is one; only rank 0 writes files.
+// MPI job when there is one. Only rank 0 runs the experiments and writes files; the other
+// ranks serve the runs it announces (run/announced_runs.hpp).
 
 #include <cstdint>
 #include <functional>
@@ -158,8 +159,11 @@ using ExperimentDone = std::function<void(const std::vector<ExperimentResult>&)>
 // Runs every experiment of `plan` (or those plan.only names) in a fixed order (the cheap
 // figures first, the scaling later); writes run_info.csv first, and report.md and reproduction.json after each
 // experiment. An experiment that throws is recorded as a result with the error in its
-// notes, and the run goes on to the next. Throws std::invalid_argument, before anything
-// runs, for a name in plan.only that is no experiment's.
+// notes, and the run goes on to the next, except for a checkpoint or store that fails
+// (run::BatchError, rethrown). Throws std::invalid_argument, before anything runs, for a
+// name in plan.only that is no experiment's. In an MPI job it returns the results on rank
+// 0 and nothing elsewhere: the other ranks only serve rank 0's runs, until it ends them
+// here; an error leaving it on rank 0 must end the job (run::MpiSession::abort).
 std::vector<ExperimentResult> reproduce(const ReproductionPlan& plan, const ExperimentContext& context,
                                         const ExperimentDone& done = {});
 

@@ -7,9 +7,11 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <system_error>
 
+#include "run/announced_runs.hpp"
 #include "run/atomic_file.hpp"
 #include "run/distributed.hpp"
 #include "stats/statistics.hpp"
@@ -41,16 +43,10 @@ eval::EvaluatorOptions ExperimentContext::evaluator_options(const std::string& l
 eval::Evaluation ExperimentContext::evaluate(const eval::Scenario& scenario, const policies::Policy& policy,
                                        std::uint64_t episodes) const {
   const std::string spec = short_spec(policy);
-  eval::Evaluation evaluation;
-  if (runner != nullptr) {
-    evaluation = runner->evaluate(scenario, policy, episodes, evaluator_options(spec));
-  } else {
-    run::BatchRunner plain({.command = "reproduce"});
-    evaluation = plain.evaluate(scenario, policy, episodes, evaluator_options(spec));
-  }
-  // The experiments compute their findings from every record on every rank, so that
-  // their runs follow in step; the quick and full reproductions' runs fit in memory.
-  run::share_records(evaluation);
+  std::optional<run::BatchRunner> plain;
+  if (runner == nullptr) plain.emplace(run::BatchRequest{.command = "reproduce"});
+  const eval::Evaluation evaluation =
+      run::evaluate_announced(runner != nullptr ? *runner : *plain, scenario, policy, episodes, evaluator_options(spec));
   const stats::Summary s = stats::summarise(evaluation.records);
   const std::string start = scenario.config.contains("start") ? scenario.config["start"].dump() : "";
   say("  " + spec + " from " + start + ": " + std::to_string(s.found) + "/" + std::to_string(s.episodes) +

@@ -53,13 +53,14 @@ struct ExperimentContext {
   // and time: cli/provenance.hpp); empty: nothing.
   nlohmann::json provenance = nlohmann::json::object();
 
-  eval::EvaluatorOptions evaluator_options(const std::string& label) const;
-  // Runs episodes 0 .. episodes - 1 through the runner (across the ranks of the job),
-  // gives every rank the records (run::share_records), and logs one line saying what
-  // ran, how fast, with what result.
   // The command's batch runner (checkpoint, store); null: one with neither, per call.
   run::BatchRunner* runner = nullptr;
 
+  eval::EvaluatorOptions evaluator_options(const std::string& label) const;
+  // Runs episodes 0 .. episodes - 1 through the runner, across the ranks of the job: rank 0
+  // runs the experiments and announces each run to the other ranks, which only serve it
+  // (run/announced_runs.hpp), so the records are rank 0's alone. Logs one line saying what
+  // ran, how fast, with what result.
   eval::Evaluation evaluate(const eval::Scenario& scenario, const policies::Policy& policy, std::uint64_t episodes) const;
   // Writes a line to the log, when there is one.
   void say(const std::string& line) const;

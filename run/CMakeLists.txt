@@ -10,6 +10,7 @@ olfsearch_module(run
     checkpoint.cpp
     results_store.cpp
     batch_runner.cpp
+    announced_runs.cpp
   DEPENDS
     olfsearch::stats)
 

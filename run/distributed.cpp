@@ -536,21 +536,4 @@ std::string from_output_process(std::string text) {
   return text;
 }
 
-void share_records(eval::Evaluation& evaluation) {
-#ifdef OLFSEARCH_WITH_MPI
-  if (process_count() <= 1) return;
-  std::vector<char> bytes;
-  if (process_rank() == 0) {
-    bytes.reserve(evaluation.records.size() * 6 * sizeof(std::uint64_t));
-    for (const eval::EpisodeRecord& r : evaluation.records) pack(r, bytes);
-  }
-  const std::uint64_t size = from_output_process<std::uint64_t>(bytes.size());
-  bytes.resize(size);
-  share_bytes(bytes.data(), bytes.size());
-  if (process_rank() != 0) evaluation.records = unpack(bytes);
-#else
-  (void)evaluation;
-#endif
-}
-
 }  // namespace olfsearch::run

@@ -24,8 +24,8 @@
 // the records; the other ranks return the run without records, so that a rank other than
 // 0 never holds more than the chunk it is running, whatever the episode count. Commands
 // that steer by results on every rank (the tuner's next point) have rank 0 compute the
-// few numbers they need and share them (from_output_process below); those that need every
-// record on every rank ask for them (share_records). Waiting ranks poll and sleep rather
+// few numbers they need and share them (from_output_process below); those whose course
+// only rank 0 can follow have the others serve the runs it announces (run/announced_runs.hpp). Waiting ranks poll and sleep rather
 // than spin, so that on a machine with as many cores as ranks a waiting rank leaves its
 // core to the ranks still working.
 //
@@ -126,9 +126,5 @@ eval::Evaluation evaluate_across_ranks(const eval::Scenario& scenario, const pol
                                        std::uint64_t episodes, const eval::EvaluatorOptions& options = {},
                                        RunJournal journal = {}, const Distribution& distribution = {});
 
-// Rank 0's records of `evaluation` copied to every rank (in pieces of the bytes MPI can
-// count), for a command that computes from every record on every rank; nothing in a job
-// of one. Each rank then holds the whole run: use it only for runs that fit.
-void share_records(eval::Evaluation& evaluation);
 
 }  // namespace olfsearch::run

@@ -3,6 +3,7 @@
 // every record and every statistic of a single process with the same seed; only rank 0
 // writes; a checkpoint resumes under another rank count; an error on a rank ends the job
 // with status 2.
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -117,8 +118,8 @@ TEST(DistributedRun, AScalingStudyOverTwoRanksMatchesOneProcess) {
   expect_same_results(dir, "one", "two");
 }
 
-// reproduce gives every rank its runs' records (run::share_records), so that its experiments
-// follow in step; rank 0 alone writes, the data of one process.
+// reproduce runs its experiments on rank 0, which announces each run to the other rank
+// (run/announced_runs.hpp); rank 0 alone writes, the data of one process.
 TEST(DistributedRun, AQuickReproductionOverTwoRanksWritesTheDataOfOneProcess) {
   const ScratchDir dir;
   const std::vector<std::string> run_args{"reproduce", "--quick", "--threads", "1"};
@@ -126,12 +127,18 @@ TEST(DistributedRun, AQuickReproductionOverTwoRanksWritesTheDataOfOneProcess) {
   ASSERT_EQ(one.status, 0) << one.err;
   const Result two = run(mpirun(2, run_args + std::vector<std::string>{"--out", (dir / "two").string()}), dir);
   ASSERT_EQ(two.status, 0) << two.err;
-  for (const char* data : {"scaling.csv", "fig4_histograms.csv", "x0_dependence.csv", "pruned_tradeoff.csv",
-                           "fig3_trajectories.csv", "fig2_cone.csv"}) {
-    const std::string expected = read_file(dir / "one" / data);
+  // Every data file of every experiment, Fig. 3's drawn trajectory included (rank 0 picks
+  // it from records only it holds); run_info.csv names the process count.
+  int compared = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "one")) {
+    const std::string data = entry.path().filename().string();
+    if (entry.path().extension() != ".csv" || data == "run_info.csv") continue;
+    const std::string expected = read_file(entry.path());
     EXPECT_GT(count_lines(expected), 1) << data;
     EXPECT_EQ(read_file(dir / "two" / data), expected) << data;
+    ++compared;
   }
+  EXPECT_GE(compared, 20);
 }
 
 // A checkpoint holds records, not ranks: one written by a single process (cut short here

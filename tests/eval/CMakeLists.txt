@@ -20,3 +20,5 @@ olfsearch_test(eval_windy_formula_test SOURCES windy_formula_test.cpp DEPENDS ol
 olfsearch_test(eval_progress_test SOURCES progress_test.cpp DEPENDS olfsearch::eval)
 # The Bayes-consistent lattice protocol: the source drawn from the policy's own prior.
 olfsearch_test(eval_prior_source_world_test SOURCES prior_source_world_test.cpp DEPENDS olfsearch::stats)
+# Any world's scenario rebuilt from its stored values.
+olfsearch_test(eval_stored_scenario_test SOURCES stored_scenario_test.cpp DEPENDS olfsearch::eval)

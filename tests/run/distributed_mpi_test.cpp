@@ -2,7 +2,7 @@
 // evaluate_across_ranks inside an MPI job (ctest runs this binary under `mpirun -n 2`):
 // rank 0 gets the records of one process, bit for bit; every other rank holds no more
 // than one chunk of records at a time and returns none; what rank 0 shares, every rank
-// receives. Each rank runs every test, in the same order, since the calls are collective.
+// receives; the runs rank 0 announces, the others serve. Each rank runs every test, in the same order, since the calls are collective.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -11,6 +11,9 @@
 
 #include "eval/scenario.hpp"
 #include "policies/registry.hpp"
+#include "eval/isotropic_scenario.hpp"
+#include "run/announced_runs.hpp"
+#include "run/batch_runner.hpp"
 #include "run/distributed.hpp"
 
 namespace olfsearch::run {
@@ -82,11 +85,26 @@ TEST(EvaluateOverTwoRanks, AResumedRunKeepsTheFinishedRecordsOnRankZero) {
   }
 }
 
-TEST(EvaluateOverTwoRanks, SharedRecordsReachEveryRank) {
+// Rank 0 announces three runs, the second one a policy its world refuses (an error met on
+// every rank alike); rank 1 serves them all and ends with the announcement of the end.
+TEST(EvaluateOverTwoRanks, TheOtherRanksServeTheRunsRankZeroAnnounces) {
   const Fixture f;
-  eval::Evaluation spread = evaluate_across_ranks(f.scenario, *f.policy, 500, f.options, {}, {.max_chunk = 30});
-  share_records(spread);
-  EXPECT_EQ(spread.records, eval::evaluate(f.scenario, *f.policy, 500, f.options).records);
+  BatchRunner runner({.command = "test"});
+  const eval::Scenario isotropic = eval::make_isotropic_scenario({});
+  const auto passive = policies::builtin_registry().create("passive");  // the lattice's alone
+  if (process_rank() == 0) {
+    const eval::Evaluation first = evaluate_announced(runner, f.scenario, *f.policy, 700, f.options);
+    EXPECT_EQ(first.records, eval::evaluate(f.scenario, *f.policy, 700, f.options).records);
+    EXPECT_THROW(evaluate_announced(runner, isotropic, *passive, 10, f.options), std::invalid_argument);
+    const auto cone = policies::builtin_registry().create("cone");
+    const eval::Evaluation third = evaluate_announced(runner, f.scenario, *cone, 300, {.seed = 8, .threads = 1});
+    EXPECT_EQ(third.records, eval::evaluate(f.scenario, *cone, 300, {.seed = 8, .threads = 1}).records);
+    EXPECT_EQ(third.ranks, 2U);
+    announce_end_of_runs();
+    EXPECT_EQ(serve_announced_runs(runner, policies::builtin_registry(), 1), 0U);  // rank 0 serves none
+  } else {
+    EXPECT_EQ(serve_announced_runs(runner, policies::builtin_registry(), 1), 3U);
+  }
 }
 
 TEST(EvaluateOverTwoRanks, WhatRankZeroSharesEveryRankReceives) {
