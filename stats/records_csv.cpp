@@ -4,6 +4,8 @@
 #include "plume/numbers.hpp"
 
 #include <charconv>
+#include <cstddef>
+#include <string>
 #include <stdexcept>
 
 namespace olfsearch::stats {
@@ -70,11 +72,39 @@ T number(const std::string& text, const char* what, long line) {
 void write_records_csv_header(std::ostream& out) { out << kHeader << '\n'; }
 
 void write_records_csv(std::ostream& out, const std::string& policy, std::span<const eval::EpisodeRecord> records) {
+  // Lines are formatted into a buffer that leaves in large pieces: a run is often 10^6
+  // lines, and the stream's formatting field by field costs about as much as a fast
+  // policy's episodes on the other ranks of a job while rank 0 writes.
+  constexpr std::size_t kPiece = std::size_t{1} << 16;
   const std::string label = quoted(policy);
+  std::string buffer;
+  buffer.reserve(kPiece + 256);
+  const auto append = [&buffer](auto value) {
+    char digits[24];
+    const auto end = std::to_chars(digits, digits + sizeof digits, value).ptr;
+    buffer.append(digits, end);
+  };
   for (const eval::EpisodeRecord& r : records) {
-    out << label << ',' << r.index << ',' << r.seed << ',' << r.steps << ',' << to_string(r.status) << ','
-        << r.hits << ',' << quoted(r.error) << '\n';
+    buffer += label;
+    buffer += ',';
+    append(r.index);
+    buffer += ',';
+    append(r.seed);
+    buffer += ',';
+    append(r.steps);
+    buffer += ',';
+    buffer += to_string(r.status);
+    buffer += ',';
+    append(r.hits);
+    buffer += ',';
+    if (!r.error.empty()) buffer += quoted(r.error);
+    buffer += '\n';
+    if (buffer.size() >= kPiece) {
+      out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+      buffer.clear();
+    }
   }
+  out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
 }
 
 std::vector<LabelledRecord> read_records_csv(std::istream& in) {
