@@ -38,6 +38,7 @@ struct SolveCommandOptions {
   std::string stranded_cost = "inf";
   std::string time_limit = "600";
   std::string lower_points = "400";
+  std::string lower_depth = "0";
   std::string target_gap = "0.0001";
   std::string first_vectors = "blind";
 };
@@ -68,6 +69,7 @@ void run_solve(const SolveCommandOptions& o) {
   options.time_limit_seconds = parse_real(o.time_limit, "--time-limit");
   if (!(options.time_limit_seconds > 0.0)) throw UsageError("--time-limit must be positive");
   options.lower_bound_points = parse_unsigned(o.lower_points, "--lower-points", 0);
+  options.lookahead_depth = static_cast<int>(parse_integer(o.lower_depth, "--lower-depth", 0, 30));
   options.target_gap = parse_real(o.target_gap, "--target-gap");
   if (options.target_gap < 0.0) throw UsageError("--target-gap must be >= 0");
   options.checkpoint = o.checkpoint;
@@ -112,6 +114,11 @@ void run_solve(const SolveCommandOptions& o) {
               << "upper bound " << std::setprecision(6) << result.first_upper << " before the first iteration\n";
   }
   if (result.resumed_at > 0) std::cerr << "resumed from iteration " << result.resumed_at << " of " << o.checkpoint << "\n";
+  if (options.lookahead_depth > 0) {
+    std::cerr << "lower bound of a " << options.lookahead_depth << "-step lookahead over the belief tree: "
+              << std::setprecision(6) << result.lookahead_lower << " at the starts (" << result.lookahead_nodes
+              << " beliefs expanded, " << std::setprecision(3) << result.lookahead_seconds << " s)\n";
+  }
   policies::write_solution(o.out, result.solution);
   std::cout << "optimal mean cost from the first contact in [" << std::setprecision(6) << result.solution.lower_bound
             << ", " << result.solution.upper_bound << "] (gap "
@@ -138,6 +145,10 @@ void add_solve_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--time-limit", o->time_limit, "Seconds of iterations at most")->capture_default_str();
   command->add_option("--lower-points", o->lower_points, "Beliefs that carry the lower bound")->capture_default_str();
+  command->add_option("--lower-depth", o->lower_depth,
+                      "Bound the optimal cost from below by a lookahead of this many steps over each start's belief "
+                      "tree, after the iterations (0: none; up to (moves x outcomes)^depth belief steps)")
+      ->capture_default_str();
   command->add_option("--target-gap", o->target_gap, "Stop at this relative gap between the bounds")->capture_default_str();
   command->add_option("--first-vectors", o->first_vectors,
                       "Lattice: Perseus's first vectors, the blind plan's, or also the cone's own policy graph")

@@ -8,6 +8,7 @@ olfsearch_module(solve
     belief_collection.cpp
     perseus.cpp
     sawtooth.cpp
+    lookahead_bound.cpp
     solve_checkpoint.cpp
     solver.cpp
     cassandra_export.cpp

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "solve/solver.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
 #include "solve/alpha_set.hpp"
+#include "solve/lookahead_bound.hpp"
 #include "solve/mdp_bounds.hpp"
 #include "solve/perseus.hpp"
 #include "solve/sawtooth.hpp"
@@ -23,6 +25,9 @@ void SolveOptions::validate() const {
   if (!(time_limit_seconds > 0.0)) throw std::invalid_argument("the time limit must be positive");
   if (threads < 1 || threads > 1024) throw std::invalid_argument("the solver's threads must lie in [1, 1024]");
   if (batch < 1) throw std::invalid_argument("the Perseus batch must be at least 1");
+  if (lookahead_depth < 0 || lookahead_depth > 30) {
+    throw std::invalid_argument("the lookahead's depth must lie in [0, 30], got " + std::to_string(lookahead_depth));
+  }
 }
 
 nlohmann::json SolveOptions::to_json() const {
@@ -195,6 +200,20 @@ SolveResult solve_pomdp(const OffsetPomdp& pomdp, const SolveOptions& options, c
   const StartBounds final_bounds = start_bounds(pomdp, set, lower);
   s.upper_bound = final_bounds.upper;
   s.lower_bound = final_bounds.lower;
+  if (options.lookahead_depth > 0) {
+    const auto started = std::chrono::steady_clock::now();
+    std::vector<double> dense(static_cast<std::size_t>(pomdp.state_count()), 0.0);
+    result.lookahead_lower = 0.0;
+    s.lower_bound = 0.0;
+    for (const auto& start : pomdp.starts()) {
+      const LookaheadBound tree =
+          lookahead_lower_bound(pomdp, corners, start.belief, options.lookahead_depth, options.threads);
+      result.lookahead_lower += start.weight * tree.value;
+      result.lookahead_nodes += tree.nodes;
+      s.lower_bound += start.weight * std::max(tree.value, lower.at(start.belief, dense));
+    }
+    result.lookahead_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  }
   return result;
 }
 

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,10 @@ struct SolveOptions {
   unsigned threads = 2;
   std::size_t batch = 8;  // Perseus backups drawn at once (fixed: results do not depend on threads)
   std::size_t lower_bound_points = 400;
+  // After the iterations: the depth of the lookahead over each start belief's tree that
+  // bounds the optimal cost from below (solve/lookahead_bound.hpp), 0 for none. It costs
+  // up to (moves x outcomes)^depth belief steps per start and changes no iteration.
+  int lookahead_depth = 0;
   std::string checkpoint;  // empty: none
 
   // Throws std::invalid_argument naming the wrong field.
@@ -64,6 +69,11 @@ struct SolveResult {
   // vectors they were: the blind plan, and the seed graph's vectors best at some belief.
   double first_upper = 0.0;
   std::size_t first_vectors = 0;
+  // The lookahead's bound at the starts (NaN without one), the beliefs it expanded and its
+  // time. solution.lower_bound is, start by start, the better of it and the sawtooth's.
+  double lookahead_lower = std::numeric_limits<double>::quiet_NaN();
+  std::uint64_t lookahead_nodes = 0;
+  double lookahead_seconds = 0.0;
 };
 
 using ProgressSink = std::function<void(const IterationReport&)>;

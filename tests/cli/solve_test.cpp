@@ -16,6 +16,7 @@
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using olfsearch::test::Result;
 using olfsearch::test::ScratchDir;
 
@@ -48,6 +49,23 @@ TEST(SolveCommand, WritesASolutionThatCompareRunsAndPrintsTheBoundsPerIteration)
   ASSERT_EQ(compared.status, 0) << compared.err;
   EXPECT_THAT(compared.out, HasSubstr("perseus"));
   EXPECT_THAT(compared.out, HasSubstr("qmdp"));
+}
+
+// The tiny world's optimum is reached by a lookahead of 4 steps (tests/solve/
+// lookahead_bound_test.cpp): one Perseus iteration leaves the sawtooth far below it, and
+// --lower-depth 6 lifts the stated lower bound to it, printed on its own line.
+TEST(SolveCommand, LowerDepthBoundsTheOptimumByALookaheadAndRefusesADepthOutOfRange) {
+  const ScratchDir dir;
+  const std::string base = "solve" + kTiny + " --beliefs 50 --iterations 1 --out " + (dir / "tiny.bin").string();
+  const Result plain = run(base, dir);
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  const Result deep = run(base + " --lower-depth 6", dir);
+  ASSERT_EQ(deep.status, 0) << deep.err;
+  EXPECT_THAT(deep.err, HasSubstr("lower bound of a 6-step lookahead over the belief tree: 2.95513 at the starts"));
+  EXPECT_THAT(plain.out, Not(HasSubstr("[2.95513,")));
+  EXPECT_THAT(deep.out, HasSubstr("optimal mean cost from the first contact in [2.95513,"));
+  expect_one_line_refusal(run(base + " --lower-depth 31", dir), "--lower-depth must lie in [0, 30], got 31");
+  expect_one_line_refusal(run(base + " --lower-depth two", dir), "--lower-depth expects a whole number");
 }
 
 TEST(SolveCommand, ResumesFromItsCheckpointToTheSameSolution) {

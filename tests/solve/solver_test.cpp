@@ -6,8 +6,6 @@
 // plan's; at the depth used the two meet, so the optimum is known to 1e-9.
 #include <cmath>
 #include <filesystem>
-#include <map>
-#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -18,6 +16,7 @@
 #include "solve/offset_pomdp.hpp"
 #include "solve/solve_checkpoint.hpp"
 #include "solve/solver.hpp"
+#include "tests/solve/exact_search.hpp"
 
 namespace olfsearch::solve {
 namespace {
@@ -27,41 +26,6 @@ OffsetPomdp tiny_pomdp() {
   c.model = {1, 1.0, 1.0, 5, 2};
   return make_offset_pomdp(eval::make_isotropic_scenario(c), {});
 }
-
-// Expectimax over every action and outcome to `depth`, leaves valued by `leaf`.
-class ExactSearch {
- public:
-  ExactSearch(const OffsetPomdp& pomdp, Eigen::VectorXd leaf) : pomdp_(pomdp), leaf_(std::move(leaf)) {}
-
-  double value(const Belief& b, int depth) {
-    if (depth == 0) return dot(b, leaf_);
-    const auto key = std::make_pair(depth, b.state);
-    // Beliefs on the same support from different histories differ in their weights: the
-    // memo keys on both.
-    std::vector<double> weights = b.p;
-    auto found = memo_.find({key, weights});
-    if (found != memo_.end()) return found->second;
-    double best = INFINITY;
-    for (int a = 0; a < pomdp_.action_count(); ++a) {
-      BeliefStepper stepper(pomdp_);
-      const BeliefStepper::Moved moved = stepper.move(b, a);
-      double v = 1.0;
-      for (int k = 0; k < pomdp_.outcome_count(); ++k) {
-        Mass m;
-        stepper.observe(k, m);
-        if (!m.empty()) v += m.total * value(normalised(m), depth - 1);
-      }
-      best = std::min(best, v);
-    }
-    memo_[{key, weights}] = best;
-    return best;
-  }
-
- private:
-  const OffsetPomdp& pomdp_;
-  Eigen::VectorXd leaf_;
-  std::map<std::pair<std::pair<int, std::vector<std::int32_t>>, std::vector<double>>, double> memo_;
-};
 
 struct Exact {
   double lower = 0.0;
