@@ -8,7 +8,7 @@
 
 #include "eval/evaluator.hpp"
 #include "eval/movie_scenario.hpp"
-#include "tests/eval/small_movie.hpp"
+#include "tests/eval/small_plumes.hpp"
 #include "inference/measured_likelihood.hpp"
 #include "policies/registry.hpp"
 #include "plume/world.hpp"
@@ -22,16 +22,7 @@ std::filesystem::path scratch(const std::string& name) {
   return dir / name;
 }
 
-// A small arena and a near start, so that a test episode is short.
-FilamentScenarioConfig small() {
-  FilamentScenarioConfig c;
-  c.arena_half_width = 1.0;
-  c.arena_upwind = 0.3;
-  c.arena_downwind = 2.0;
-  c.start_downwind = 1.0;
-  c.max_steps = 150;
-  return c;
-}
+FilamentScenarioConfig small() { return small_filament(); }
 
 std::string measured_table(const FilamentScenarioConfig& c) {
   const auto world = make_filament_world(c);

@@ -15,20 +15,10 @@
 #include "eval/movie_scenario.hpp"
 #include "eval/windy_scenario.hpp"
 #include "policies/registry.hpp"
-#include "small_movie.hpp"
+#include "tests/eval/small_plumes.hpp"
 
 namespace olfsearch::eval {
 namespace {
-
-FilamentScenarioConfig small_filament() {
-  FilamentScenarioConfig c;
-  c.arena_half_width = 1.0;
-  c.arena_upwind = 0.3;
-  c.arena_downwind = 2.0;
-  c.start_downwind = 1.0;
-  c.max_steps = 150;
-  return c;
-}
 
 // The rebuilt scenario states the same values and runs the same episodes: 6 of
 // max-likelihood (a policy of every world), compared record by record.

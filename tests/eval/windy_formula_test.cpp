@@ -18,7 +18,7 @@
 #include "eval/evaluator.hpp"
 #include "eval/filament_scenario.hpp"
 #include "eval/movie_scenario.hpp"
-#include "tests/eval/small_movie.hpp"
+#include "tests/eval/small_plumes.hpp"
 #include "plume/filament_movie.hpp"
 #include "plume/filament_world.hpp"
 #include "plume/isotropic_model.hpp"
@@ -30,11 +30,7 @@ namespace olfsearch::eval {
 namespace {
 
 FilamentScenarioConfig small() {
-  FilamentScenarioConfig c;
-  c.arena_half_width = 1.0;
-  c.arena_upwind = 0.3;
-  c.arena_downwind = 2.0;
-  c.start_downwind = 1.0;
+  FilamentScenarioConfig c = small_filament();
   c.max_steps = 100;
   c.belief.windy = WindyFormula{};
   return c;

@@ -11,11 +11,20 @@
 
 #include <Eigen/Core>
 
+#include "eval/isotropic_scenario.hpp"
 #include "solve/alpha_set.hpp"
 #include "solve/belief_step.hpp"
 #include "solve/offset_pomdp.hpp"
 
 namespace olfsearch::solve {
+
+// The isotropic 1-D world on a 5-cell grid with two hit levels: 9 offsets, 2 moves, 2
+// outcomes, small enough for the plain expectimax to depth 14 to pin its optimum.
+inline OffsetPomdp tiny_pomdp() {
+  eval::IsotropicScenarioConfig c;
+  c.model = {1, 1.0, 1.0, 5, 2};
+  return make_offset_pomdp(eval::make_isotropic_scenario(c), {});
+}
 
 class ExactSearch {
  public:

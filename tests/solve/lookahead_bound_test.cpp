@@ -20,14 +20,6 @@
 namespace olfsearch::solve {
 namespace {
 
-// The isotropic 1-D world on a 5-cell grid with two hit levels: 9 offsets, small enough
-// that the plain expectimax to depth 14 pins the optimum (tests/solve/solver_test.cpp).
-OffsetPomdp tiny_pomdp() {
-  eval::IsotropicScenarioConfig c;
-  c.model = {1, 1.0, 1.0, 5, 2};
-  return make_offset_pomdp(eval::make_isotropic_scenario(c), {});
-}
-
 OffsetPomdp small_lattice(int x0, int y0) {
   eval::LatticeScenarioConfig c;
   c.start = {x0, y0};

@@ -21,12 +21,6 @@
 namespace olfsearch::solve {
 namespace {
 
-OffsetPomdp tiny_pomdp() {
-  eval::IsotropicScenarioConfig c;
-  c.model = {1, 1.0, 1.0, 5, 2};
-  return make_offset_pomdp(eval::make_isotropic_scenario(c), {});
-}
-
 struct Exact {
   double lower = 0.0;
   double upper = 0.0;

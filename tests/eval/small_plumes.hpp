@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// The movie the eval tests search: 300 frames of a filament plume (seed 2) recorded to
-// `path`, and a movie scenario on it from (0, 20), the rest of its settings left to the test.
+// The stateful plumes the eval tests search: a filament scenario in a small arena with a
+// near start, so that an episode is short, and a movie of 300 frames of a filament plume
+// (seed 2) recorded to `path`, with a movie scenario on it from (0, 20), the rest of its
+// settings left to the test.
 #include <filesystem>
 
 #include "eval/filament_scenario.hpp"
@@ -11,6 +13,16 @@
 #include "plume/random.hpp"
 
 namespace olfsearch::eval {
+
+inline FilamentScenarioConfig small_filament() {
+  FilamentScenarioConfig c;
+  c.arena_half_width = 1.0;
+  c.arena_upwind = 0.3;
+  c.arena_downwind = 2.0;
+  c.start_downwind = 1.0;
+  c.max_steps = 150;
+  return c;
+}
 
 inline MovieScenarioConfig small_movie(const FilamentScenarioConfig& filament, const std::filesystem::path& path) {
   plume::Rng rng(2);
