@@ -31,11 +31,36 @@ constexpr std::uint64_t kEpisodes = 3000;
 
 TEST(EvaluateOverTwoRanks, TheJobHasTwoRanks) { ASSERT_EQ(process_count(), 2); }
 
+// A run of the fixture spread over the ranks, with this rank's load and what the other
+// rank ran (rank 0 knows what it ran itself, and tells it).
+struct SpreadRun {
+  eval::Evaluation evaluation;
+  RankLoad load;
+  std::uint64_t ran_elsewhere = 0;  // episodes the rank other than 0 ran
+};
+
+// Which rank runs which chunk depends on timing: on a loaded machine rank 0's own worker
+// can finish a short run before the other rank's first request arrives. The tests that
+// need both ranks to work repeat the run (its records are the same every time) until the
+// other rank ran at least two chunks, a few times at most; a dealer that never gives the
+// other rank work fails them.
+SpreadRun run_shared(const Fixture& f, std::uint64_t episodes, std::uint64_t max_chunk) {
+  constexpr int kAttempts = 8;
+  SpreadRun r;
+  for (int attempt = 0; attempt < kAttempts; ++attempt) {
+    r.load = {};
+    r.evaluation = evaluate_across_ranks(f.scenario, *f.policy, episodes, f.options, {}, {.max_chunk = max_chunk, .load = &r.load});
+    r.ran_elsewhere = from_output_process(process_rank() == 0 ? episodes - r.load.episodes : 0);
+    if (r.ran_elsewhere >= 2 * max_chunk) break;
+  }
+  return r;
+}
+
 TEST(EvaluateOverTwoRanks, RankZeroGetsTheRecordsOfOneProcess) {
   const Fixture f;
-  RankLoad load;
-  const eval::Evaluation spread =
-      evaluate_across_ranks(f.scenario, *f.policy, kEpisodes, f.options, {}, {.max_chunk = kChunk, .load = &load});
+  const SpreadRun run = run_shared(f, kEpisodes, kChunk);
+  const eval::Evaluation& spread = run.evaluation;
+  const RankLoad& load = run.load;
   EXPECT_EQ(spread.ranks, 2U);
   EXPECT_EQ(spread.threads, 2U);
   if (process_rank() == 0) {
@@ -47,15 +72,17 @@ TEST(EvaluateOverTwoRanks, RankZeroGetsTheRecordsOfOneProcess) {
   } else {
     EXPECT_TRUE(spread.records.empty());
   }
-  // Both ranks ran episodes.
-  EXPECT_GT(load.episodes, 0U);
+  // The other rank ran a share of the episodes, and rank 0 the rest.
+  EXPECT_GE(run.ran_elsewhere, 2 * kChunk);
+  if (process_rank() == 0) EXPECT_EQ(load.episodes + run.ran_elsewhere, kEpisodes);
 }
 
 TEST(EvaluateOverTwoRanks, ARankOtherThanZeroHoldsAtMostOneChunk) {
   const Fixture f;
-  RankLoad load;
-  const eval::Evaluation spread =
-      evaluate_across_ranks(f.scenario, *f.policy, kEpisodes, f.options, {}, {.max_chunk = kChunk, .load = &load});
+  const SpreadRun run = run_shared(f, kEpisodes, kChunk);
+  const eval::Evaluation& spread = run.evaluation;
+  const RankLoad& load = run.load;
+  ASSERT_GE(run.ran_elsewhere, 2 * kChunk) << "the other rank was given no work in 8 runs";
   if (process_rank() != 0) {
     EXPECT_GT(load.chunks, 1U);
     EXPECT_LE(load.most_records_held, kChunk);
