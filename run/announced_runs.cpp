@@ -10,7 +10,7 @@ namespace olfsearch::run {
 
 namespace {
 
-// The announcement that ends the service: no run has an empty policy spec.
+// The announcement that ends the service; a run's announcement is a JSON object, never this.
 const char* const kEnd = "end";
 
 std::string announce(const std::string& text) { return from_output_process(text); }
@@ -60,7 +60,8 @@ std::uint64_t serve_announced_runs(BatchRunner& runner, const policies::Registry
     try {
       runner.evaluate(scenario, *policy, run.episodes, options);
     } catch (const std::exception&) {
-      // Rank 0 meets the same error in the same run and goes on to its next one.
+      // Rank 0 meets the same error in the same run (the run's checks come before its
+      // first message) and goes on to its next one.
     }
     ++served;
   }
