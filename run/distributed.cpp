@@ -103,6 +103,11 @@ constexpr std::chrono::microseconds kPollInterval{200};
 // rank 0's own worker, and every wake-up takes that core from it. A rank asks for its next
 // chunk while it still has one to run (kChunksInFlight), so the wait costs it nothing.
 constexpr std::chrono::microseconds kDealerPollInterval{1000};
+// While nothing arrives the look's interval doubles up to this, and falls back to the
+// first at each arrival: every other rank holds a chunk in hand while its request waits,
+// so a later answer costs it nothing, and each wake-up is a context switch on rank 0's
+// core, which its worker shares (10^4 in a 6 s run at a fixed 1 ms, 2 x 10^3 so).
+constexpr std::chrono::microseconds kDealerPollMax{8000};
 constexpr int kChunksInFlight = 2;
 constexpr std::chrono::microseconds kIdlePollInterval{2000};  // at the end, when latency is no matter
 constexpr std::chrono::milliseconds kAbortDrainTime{250};     // before MPI_Abort, for the error line
@@ -309,6 +314,7 @@ std::vector<eval::EpisodeRecord> coordinate(const eval::Evaluator& evaluator, st
   });
 
   auto shown = Clock::now();
+  auto interval = kDealerPollInterval;
   try {
     // Each other rank has kChunksInFlight requests open until it is told, once for each, to stop.
     for (int active = kChunksInFlight * (ranks - 1); (active > 0 && !local_failed) || local_running;) {
@@ -320,9 +326,11 @@ std::vector<eval::EpisodeRecord> coordinate(const eval::Evaluator& evaluator, st
           line->update(done);
           shown = Clock::now();
         }
-        std::this_thread::sleep_for(kDealerPollInterval);
+        std::this_thread::sleep_for(interval);
+        interval = std::min(2 * interval, kDealerPollMax);
         continue;
       }
+      interval = kDealerPollInterval;
       const std::vector<char> bytes = receive<char>(status.MPI_SOURCE, kRecordsTag, MPI_BYTE);
       for (const eval::EpisodeRecord& r : unpack(bytes)) deliver(r);
       const std::vector<std::uint64_t> chunk = dealer.next();
