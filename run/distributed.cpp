@@ -130,14 +130,16 @@ void pack(const eval::EpisodeRecord& r, std::vector<char>& out) {
   std::memcpy(out.data() + at + sizeof words, r.error.data(), r.error.size());
 }
 
-std::vector<eval::EpisodeRecord> unpack(const std::vector<char>& bytes) {
-  std::vector<eval::EpisodeRecord> records;
+// Calls take(record) for each record of `bytes`, in order: rank 0 places each where it
+// belongs at once, with no vector of the chunk's records in between.
+template <class Take>
+void unpack(const std::vector<char>& bytes, Take&& take) {
   std::size_t at = 0;
   std::uint64_t words[6];
+  eval::EpisodeRecord r;
   while (at < bytes.size()) {
     std::memcpy(words, bytes.data() + at, sizeof words);
     at += sizeof words;
-    eval::EpisodeRecord r;
     r.index = words[0];
     r.seed = words[1];
     r.steps = static_cast<long>(words[2]);
@@ -145,9 +147,8 @@ std::vector<eval::EpisodeRecord> unpack(const std::vector<char>& bytes) {
     r.hits = static_cast<long>(words[4]);
     r.error.assign(bytes.data() + at, words[5]);
     at += words[5];
-    records.push_back(std::move(r));
+    take(r);
   }
-  return records;
 }
 
 // Non-blocking operations completed by polling with sleeps in between: MPI's own
@@ -174,6 +175,16 @@ void send(const void* data, std::size_t count, MPI_Datatype type, int destinatio
 // it sees it, so the blocking call spins only briefly.
 void send_records(const std::vector<char>& bytes) {
   MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, 0, kRecordsTag, MPI_COMM_WORLD);
+}
+
+// Receives the message `status` describes (probed already) into `data`, whose storage is
+// kept from one message to the next.
+template <class T>
+void receive_probed(const MPI_Status& status, MPI_Datatype type, std::vector<T>& data) {
+  int count = 0;
+  MPI_Get_count(&status, type, &count);
+  data.resize(static_cast<std::size_t>(count));
+  MPI_Recv(data.data(), count, type, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
 }
 
 // Receives one message of `tag` from `source`, whatever its length.
@@ -315,6 +326,7 @@ std::vector<eval::EpisodeRecord> coordinate(const eval::Evaluator& evaluator, st
 
   auto shown = Clock::now();
   auto interval = kDealerPollInterval;
+  std::vector<char> received;  // the last chunk's records as bytes
   try {
     // Each other rank has kChunksInFlight requests open until it is told, once for each, to stop.
     for (int active = kChunksInFlight * (ranks - 1); (active > 0 && !local_failed) || local_running;) {
@@ -331,8 +343,8 @@ std::vector<eval::EpisodeRecord> coordinate(const eval::Evaluator& evaluator, st
         continue;
       }
       interval = kDealerPollInterval;
-      const std::vector<char> bytes = receive<char>(status.MPI_SOURCE, kRecordsTag, MPI_BYTE);
-      for (const eval::EpisodeRecord& r : unpack(bytes)) deliver(r);
+      receive_probed(status, MPI_BYTE, received);
+      unpack(received, deliver);
       const std::vector<std::uint64_t> chunk = dealer.next();
       const std::vector<std::uint64_t> ranges = to_ranges(chunk);
       send(ranges.data(), ranges.size(), MPI_UINT64_T, status.MPI_SOURCE, kWorkTag);
