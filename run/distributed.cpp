@@ -197,10 +197,8 @@ std::vector<T> receive(int source, int tag, MPI_Datatype type) {
     if (arrived != 0) break;
     std::this_thread::sleep_for(kPollInterval);
   }
-  int count = 0;
-  MPI_Get_count(&status, type, &count);
-  std::vector<T> data(static_cast<std::size_t>(count));
-  MPI_Recv(data.data(), count, type, source, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  std::vector<T> data;
+  receive_probed(status, type, data);
   return data;
 }
 
