@@ -99,15 +99,13 @@ eval::Evaluation evaluate_here(const eval::Scenario& scenario, const policies::P
 constexpr int kWorkTag = 1;     // rank 0 -> rank: ranges [begin, end) of indices; none: stop
 constexpr int kRecordsTag = 2;  // rank -> rank 0: the records of the last chunk (none at first)
 constexpr std::chrono::microseconds kPollInterval{200};
-// Rank 0's main thread between looks for the other ranks' records: it shares a core with
-// rank 0's own worker, and every wake-up takes that core from it. A rank asks for its next
-// chunk while it still has one to run (kChunksInFlight), so the wait costs it nothing.
+// Rank 0's main thread between looks for the other ranks' records. It shares a core with
+// rank 0's own worker, so every look takes that core from it; but a rank's records leave
+// by a blocking send, which for a message this long waits until rank 0 has seen it, so
+// the interval is also each other rank's idle time per chunk. Doubling it up to 8 ms
+// while nothing arrived kept rank 1 in MPI_Send 0.8 s of a 5.6 s run (10^6 cone
+// episodes); at a fixed 1 ms, 0.11 s, and the whole run 0.3 s shorter.
 constexpr std::chrono::microseconds kDealerPollInterval{1000};
-// While nothing arrives the look's interval doubles up to this, and falls back to the
-// first at each arrival: every other rank holds a chunk in hand while its request waits,
-// so a later answer costs it nothing, and each wake-up is a context switch on rank 0's
-// core, which its worker shares (10^4 in a 6 s run at a fixed 1 ms, 2 x 10^3 so).
-constexpr std::chrono::microseconds kDealerPollMax{8000};
 constexpr int kChunksInFlight = 2;
 constexpr std::chrono::microseconds kIdlePollInterval{2000};  // at the end, when latency is no matter
 constexpr std::chrono::milliseconds kAbortDrainTime{250};     // before MPI_Abort, for the error line
@@ -280,6 +278,14 @@ class ChunkDealer {
   std::size_t dealt_ = 0;
 };
 
+// The place of `index` among ascending distinct indices. Where that is the index itself
+// (all of a fresh run's, a resumed run's up to its first finished episode) no search is
+// needed: rank 0 places every record of the run.
+std::size_t place_among(const std::vector<std::uint64_t>& ascending, std::uint64_t index) {
+  if (index < ascending.size() && ascending[index] == index) return static_cast<std::size_t>(index);
+  return static_cast<std::size_t>(std::lower_bound(ascending.begin(), ascending.end(), index) - ascending.begin());
+}
+
 // Rank 0: deals chunks to the other ranks from the main thread (the only one that calls
 // MPI) while a second thread runs chunks here; every record goes through `deliver`.
 std::vector<eval::EpisodeRecord> coordinate(const eval::Evaluator& evaluator, std::vector<std::uint64_t> pending,
@@ -294,8 +300,7 @@ std::vector<eval::EpisodeRecord> coordinate(const eval::Evaluator& evaluator, st
   std::vector<eval::EpisodeRecord> collected(dealer.size());
   std::atomic<std::size_t> done{0};
   const auto deliver = [&](const eval::EpisodeRecord& r) {
-    const std::size_t slot =
-        static_cast<std::size_t>(std::lower_bound(order.begin(), order.end(), r.index) - order.begin());
+    const std::size_t slot = place_among(order, r.index);
     const std::lock_guard lock(mutex);
     if (sink) sink(r);
     collected[slot] = r;
@@ -323,7 +328,6 @@ std::vector<eval::EpisodeRecord> coordinate(const eval::Evaluator& evaluator, st
   });
 
   auto shown = Clock::now();
-  auto interval = kDealerPollInterval;
   std::vector<char> received;  // the last chunk's records as bytes
   try {
     // Each other rank has kChunksInFlight requests open until it is told, once for each, to stop.
@@ -336,11 +340,9 @@ std::vector<eval::EpisodeRecord> coordinate(const eval::Evaluator& evaluator, st
           line->update(done);
           shown = Clock::now();
         }
-        std::this_thread::sleep_for(interval);
-        interval = std::min(2 * interval, kDealerPollMax);
+        std::this_thread::sleep_for(kDealerPollInterval);
         continue;
       }
-      interval = kDealerPollInterval;
       receive_probed(status, MPI_BYTE, received);
       unpack(received, deliver);
       const std::vector<std::uint64_t> chunk = dealer.next();
