@@ -50,33 +50,44 @@ def point(directory, setting, start):
     }
 
 
-def main(directory, target, table=False):
+def draw(point, settings, target, legend_title, suptitle, xmin, ylim, cap_line):
+    """The seven starts' panels: for each setting (label, marker), point(setting, start)
+    gives its speed-up and miss rate with the interval (None: not run there)."""
     fig, axes = plt.subplots(2, 4, figsize=(14, 6.5), sharey=True)
     flat = axes.ravel()
     for ax, start in zip(flat, STARTS):
         ax.fill_between([1.5, 2.6], 0.0, 0.01, color="tab:green", alpha=0.25, lw=0)
-        for s in SETTINGS:
-            p = point(directory, s, start)
+        episodes = set()
+        for setting in settings:
+            p = point(setting, start)
+            if p is None:
+                continue
+            episodes.add(p["episodes"])
             ax.errorbar([p["speedup"]], [p["miss"]], yerr=[[p["miss"] - p["ci"][0]], [p["ci"][1] - p["miss"]]],
-                        marker=s[3], capsize=3, ls="none", label=s[2])
+                        marker=setting[-1], capsize=3, ls="none", label=setting[-2])
         ax.axvline(1.0, color="grey", lw=0.8, ls=":")
-        ax.set_title(f"start ({start[0]}, {start[1]}), {p['episodes']} episodes", fontsize=9)
-        ax.set_xlim(0.4, 2.6)
-        # Linear below 1% (the target), logarithmic above: both the cap and 40% misses show.
+        ax.set_title(f"start ({start[0]}, {start[1]}), {'/'.join(map(str, sorted(episodes)))} episodes", fontsize=9)
+        ax.set_xlim(xmin, 2.6)
+        # Linear below 1% (the target), logarithmic above: both the cap and tens of % of misses show.
         ax.set_yscale("symlog", linthresh=0.01, linscale=1.0)
-        ax.set_ylim(0.0, 0.6)
-        ax.axhline(0.01, color="tab:green", lw=0.8, ls="--")
+        ax.set_ylim(0.0, ylim)
+        ax.axhline(cap_line, color="tab:green", lw=0.8, ls="--")
         ax.set_xlabel("speed-up over cone (same episodes)", fontsize=8)
     for ax in axes[:, 0]:
         ax.set_ylabel("miss rate (exact 95% interval)", fontsize=8)
     handles, labels = flat[0].get_legend_handles_labels()
     flat[-1].axis("off")
-    flat[-1].legend(handles, labels, loc="center", fontsize=8, title="strand rule (prior 800 rows deep)",
-                    title_fontsize=8)
-    fig.suptitle("Overshoot-aware infotaxis against cone on a prior that does not know the distance "
-                 "(target: shaded, >= 1.5x at <= 1% misses)", fontsize=10)
+    flat[-1].legend(handles, labels, loc="center", fontsize=8, title=legend_title, title_fontsize=8)
+    fig.suptitle(suptitle, fontsize=10)
     fig.tight_layout()
     fig.savefig(target, dpi=100)
+
+
+def main(directory, target, table=False):
+    draw(lambda setting, start: point(directory, setting, start), SETTINGS, target,
+         "strand rule (prior 800 rows deep)",
+         "Overshoot-aware infotaxis against cone on a prior that does not know the distance "
+         "(target: shaded, >= 1.5x at <= 1% misses)", 0.4, 0.6, 0.01)
     if table:
         print("| start | cone: mean steps | " + " | ".join(s[2] for s in SETTINGS) + " |")
         print("|---|---|" + "---|" * len(SETTINGS))
