@@ -12,7 +12,8 @@ upwind of it. A row left with no such site is a certified exit, otherwise a risk
 
 For each episode (`olfsearch trajectory`, the episodes of run.sh: seed 31) this prints,
 per band of 20 rows counted from the source, the row exits, how many were risky, the
-sites left behind, and the crosswind steps taken in those rows.
+sites left behind, and the crosswind steps taken in those rows; and, per episode, the
+steps onto a site the hits so far had ruled out (outside one of their cones).
 
 usage: row_exits.py OLFSEARCH POLICY X,Y EPISODES [trajectory options...]
 """
@@ -35,7 +36,7 @@ def trajectory(binary, spec, start, episode, extra):
     return steps
 
 
-def bands(steps, totals):
+def bands(steps, totals, wasted):
     # The cones of the hits' origins (x', y'), the source s within each: s.x - s.y >= x' - y'
     # and s.x + s.y <= x' + y', so their intersection is two numbers.
     low, high = -10**9, 10**9
@@ -43,6 +44,8 @@ def bands(steps, totals):
     crosswind = {}
     for k, (x, y, dx) in enumerate(steps):
         visited.add((x, y))
+        if k > 0 and not (x - y >= low and x + y <= high):
+            wasted[0] += 1
         if dx is not None:
             ox, oy = x - dx, y - 1
             low, high = max(low, ox - oy), min(high, ox + oy)
@@ -61,9 +64,11 @@ def bands(steps, totals):
 
 def main(binary, spec, start, episodes, extra):
     totals = {}
+    wasted = [0]
     for e in range(episodes):
-        bands(trajectory(binary, spec, start, e, extra), totals)
-    print(f"{spec} from ({start}), {episodes} episodes (per episode):")
+        bands(trajectory(binary, spec, start, e, extra), totals, wasted)
+    print(f"{spec} from ({start}), {episodes} episodes (per episode; "
+          f"{wasted[0] / episodes:.1f} steps onto a site the hits had ruled out):")
     for band in sorted(totals):
         exits, risky, left, crosswind = (v / episodes for v in totals[band])
         rows = "past the source's row" if band < 0 else f"rows {band * BAND + 1:4d}-{band * BAND + BAND:4d} from the source"
