@@ -102,9 +102,8 @@ constexpr std::chrono::microseconds kPollInterval{200};
 // Rank 0's main thread between looks for the other ranks' records. It shares a core with
 // rank 0's own worker, so every look takes that core from it; but a rank's records leave
 // by a blocking send, which for a message this long waits until rank 0 has seen it, so
-// the interval is also each other rank's idle time per chunk. Doubling it up to 8 ms
-// while nothing arrived kept rank 1 in MPI_Send 0.8 s of a 5.6 s run (10^6 cone
-// episodes); at a fixed 1 ms, 0.11 s, and the whole run 0.3 s shorter.
+// the interval is also each other rank's idle time per chunk. Hence short and fixed: a
+// back-off while nothing arrives idles the other ranks (docs/performance.md, MPI).
 constexpr std::chrono::microseconds kDealerPollInterval{1000};
 constexpr int kChunksInFlight = 2;
 constexpr std::chrono::microseconds kIdlePollInterval{2000};  // at the end, when latency is no matter
