@@ -22,8 +22,6 @@ std::filesystem::path scratch(const std::string& name) {
   return dir / name;
 }
 
-FilamentScenarioConfig small() { return small_filament(); }
-
 std::string measured_table(const FilamentScenarioConfig& c) {
   const auto world = make_filament_world(c);
   inference::MeasureOptions o;
@@ -37,7 +35,7 @@ std::string measured_table(const FilamentScenarioConfig& c) {
 }
 
 TEST(FilamentScenarioConfig, WritesItsValuesAndReadsThemBack) {
-  FilamentScenarioConfig c = small();
+  FilamentScenarioConfig c = small_filament();
   c.plume.meander_amplitude = 0.2;
   c.belief.isotropic_lambda = 7.0;
   const FilamentScenarioConfig back = filament_scenario_config(to_json(c));
@@ -51,7 +49,7 @@ TEST(FilamentScenarioConfig, WritesItsValuesAndReadsThemBack) {
 }
 
 TEST(FilamentScenario, GivesTheSameRecordsWithOneAndTwoThreads) {
-  const Scenario s = make_filament_scenario(small());
+  const Scenario s = make_filament_scenario(small_filament());
   const auto policy = policies::builtin_registry().create("infotaxis");
   EvaluatorOptions one;
   one.seed = 5;
@@ -65,7 +63,7 @@ TEST(FilamentScenario, GivesTheSameRecordsWithOneAndTwoThreads) {
 }
 
 TEST(MovieScenario, GivesTheSameRecordsWithOneAndTwoThreads) {
-  MovieScenarioConfig c = small_movie(small(), scratch("movie.h5"));
+  MovieScenarioConfig c = small_movie(small_filament(), scratch("movie.h5"));
   c.max_steps = 150;
   const Scenario s = make_movie_scenario(c);
   const auto policy = policies::builtin_registry().create("max-likelihood");
@@ -82,10 +80,10 @@ TEST(MovieScenario, GivesTheSameRecordsWithOneAndTwoThreads) {
 }
 
 TEST(FilamentScenario, EveryPosteriorPolicyRunsWithTheMeasuredTableAndWithTheIsotropicAndWindyFormulas) {
-  FilamentScenarioConfig measured = small();
+  FilamentScenarioConfig measured = small_filament();
   measured.max_steps = 40;
   measured.belief.table = measured_table(measured);
-  FilamentScenarioConfig formula = small();
+  FilamentScenarioConfig formula = small_filament();
   formula.max_steps = 40;
   FilamentScenarioConfig windy = formula;
   windy.belief.windy = WindyFormula{};
@@ -113,7 +111,7 @@ TEST(FilamentScenario, EveryPosteriorPolicyRunsWithTheMeasuredTableAndWithTheIso
 
 // A movie's posterior on the windy formula at its measured transport and calibrated R.
 TEST(MovieScenario, EveryPosteriorPolicyRunsWithTheWindyFormula) {
-  MovieScenarioConfig c = small_movie(small(), scratch("windy_movie.h5"));
+  MovieScenarioConfig c = small_movie(small_filament(), scratch("windy_movie.h5"));
   c.max_steps = 40;
   c.belief.windy = WindyFormula{};
   const Scenario s = make_movie_scenario(c);
@@ -144,7 +142,7 @@ namespace {
 // runs there (its episodes end found, given up or at the step limit, never in an error),
 // and passive, which needs the lattice plume's hit directions, refuses them with a message.
 TEST(StatefulWorlds, RunEveryWindSteeredPolicyAndRefusePassive) {
-  const FilamentScenarioConfig f = small();
+  const FilamentScenarioConfig f = small_filament();
   MovieScenarioConfig m = small_movie(f, scratch("wind_movie.h5"));
   m.max_steps = 150;
   const policies::Registry registry = policies::builtin_registry();
