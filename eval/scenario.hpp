@@ -82,7 +82,7 @@ struct LatticeScenarioConfig {
   int prior_depth = 0;
   // How the prior weighs its rows before the contact (inference::RowPrior): uniform, or
   // scale-free with its exponent.
-  inference::RowPrior prior_rows;
+  inference::RowPrior prior_rows{};
   SourceProtocol source = SourceProtocol::fixed;
   long max_steps = kDefaultMaxSteps;
 

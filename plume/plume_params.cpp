@@ -3,11 +3,10 @@
 
 #include "plume/numbers.hpp"
 
-#include <cerrno>
-#include <charconv>
 #include <cmath>
-#include <cstdlib>
+#include <optional>
 #include <stdexcept>
+#include <string_view>
 #include <vector>
 
 namespace olfsearch::plume {
@@ -24,17 +23,17 @@ void require_probability(const char* name, double v) {
 }
 
 double parse_probability(const std::string& field, const std::string& whole) {
-  const char* begin = field.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(begin, &end);
-  // Leading blanks are tolerated by strtod; trailing ones are checked here.
-  while (end != nullptr && (*end == ' ' || *end == '\t')) ++end;
-  if (field.empty() || end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
+  // Blanks around a field are tolerated ("0.3, 0.4, 0.3"); the number itself is strict.
+  std::string_view text = field;
+  const auto blank = [](char c) { return c == ' ' || c == '\t'; };
+  while (!text.empty() && blank(text.front())) text.remove_prefix(1);
+  while (!text.empty() && blank(text.back())) text.remove_suffix(1);
+  const std::optional<double> v = read_real(text);
+  if (!v) {
     throw std::invalid_argument("malformed wind '" + whole + "': '" + field +
                                 "' is not a number (expected pL,p0,pR, e.g. 0.3,0.4,0.3)");
   }
-  return v;
+  return *v;
 }
 
 }  // namespace

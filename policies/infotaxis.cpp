@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <span>
 #include <stdexcept>
 
@@ -42,16 +43,30 @@ InfotaxisPolicy::InfotaxisPolicy() {
                        "nats added per expected step from the destination to a reachable source"});
   parameters_.declare({"horizon", 1.0, 1.0, 4.0,
                        "moves looked ahead by an exhaustive tree over moves and outcomes", true});
+  parameters_.declare({"lookahead_upwind", 0.0, 0.0, 1.0,
+                       "1: a horizon > 1 tree continues below its first move with the upwind moves only (needs a wind); "
+                       "0 = every move", true});
+  parameters_.declare({"tie_margin", 0.0, 0.0, 10.0,
+                       "nats: of the allowed moves within this of the best value, the one nearest the posterior mass is "
+                       "chosen (0 = the first in the world's move order)"});
   parameters_.declare({"discount", 1.0, 0.0, 1.0,
                        "weight of the rest of the tree against the first move's own cost (horizon > 1)"});
   parameters_.declare({"entropy_tolerance", 0.0, 0.0, 0.1,
                        "nats: bound on the error of each move's expected entropy, cells of the far field and rows of negligible mass summed as the far field (0 = exact)"});
 }
 
-InfotaxisPolicy::Settings InfotaxisPolicy::settings() const {
-  return {get("strand_price"), get("strand_cap"), get("strand_budget"), get("strand_odds"),
-          static_cast<int>(get("strand_odds_blocks")), get("stall_gain"), get("distance_weight"),
-          static_cast<int>(get("horizon")), get("discount"), get("entropy_tolerance")};
+const InfotaxisPolicy::Settings& InfotaxisPolicy::settings() {
+  if (settings_revision_ == parameters_.revision()) return settings_;
+  settings_ = {get("strand_price"), get("strand_cap"), get("strand_budget"), get("strand_odds"),
+               static_cast<int>(get("strand_odds_blocks")), get("stall_gain"), get("distance_weight"),
+               static_cast<int>(get("horizon")), get("lookahead_upwind") > 0.0, get("tie_margin"), get("discount"),
+               get("entropy_tolerance")};
+  settings_revision_ = parameters_.revision();
+  return settings_;
+}
+
+WorldNeeds InfotaxisPolicy::world_needs_of(const ParameterSet& parameters) {
+  return {.wind = parameters.get("lookahead_upwind") > 0.0 && parameters.get("horizon") > 1.0};
 }
 
 inference::FarFieldCut InfotaxisPolicy::far_field_cut(const inference::BeliefView& b, const Settings& s) {
@@ -106,18 +121,30 @@ double InfotaxisPolicy::best_value(const inference::BeliefView& b, plume::Site f
   std::vector<Scored>& out = scores != nullptr ? *scores : local;
   out.clear();
 
-  std::vector<plume::Site> destinations;
-  destinations.reserve(moves.size());
-  for (const plume::Move m : moves) destinations.push_back(world_->apply(from, m));
+  // Below the root, lookahead_upwind keeps the moves against the wind (world_needs asks
+  // for one); the root always weighs every move.
+  const std::optional<plume::Offset> wind = world_->wind();
+  // The root sizes the levels' scratch once, so that no deeper call moves it.
+  if (levels_.size() < level + 1) levels_.resize(level + 1);
+  std::vector<plume::Move>& kept = levels_[level].moves;
+  std::vector<plume::Site>& destinations = levels_[level].destinations;
+  kept.clear();
+  destinations.clear();
+  for (const plume::Move m : moves) {
+    if (root || !s.lookahead_upwind || !wind || m.dx() * wind->x + m.dy() * wind->y + m.dz() * wind->z < 0) {
+      kept.push_back(m);
+      destinations.push_back(world_->apply(from, m));
+    }
+  }
   // Only the expected entropies are needed here, never the entropy after each outcome.
   // The bounded look serves the move made; a lookahead's hypothetical beliefs stay exact.
   const inference::FarFieldCut cut = root ? far_field_cut(b, s) : inference::FarFieldCut{};
   inference::look_at_expected_entropy(b, t, destinations,
-                                      std::span<inference::MoveLook>(looks_.data() + level * moves.size(), moves.size()),
+                                      std::span<inference::MoveLook>(looks_.data() + level * moves.size(), kept.size()),
                                       cut);
 
-  for (std::size_t move = 0; move < moves.size(); ++move) {
-    const plume::Move m = moves[move];
+  for (std::size_t move = 0; move < kept.size(); ++move) {
+    const plume::Move m = kept[move];
     const plume::Site dest = destinations[move];
     // Re-read after every deeper level: growing looks_ there moves it.
     inference::MoveLook& look = looks_[level * moves.size() + move];
@@ -215,12 +242,28 @@ double InfotaxisPolicy::best_value(const inference::BeliefView& b, plume::Site f
     const double vb = any_allowed ? out[best].value : out[best].stranded;
     if (better(vi, vb)) best = i;
   }
+  if (root && s.tie_margin > 0.0 && any_allowed) best = nearest_of_ties(b, out, best, s);
   if (budgeted || odds_ruled) {
     const std::size_t sweep = sweep_move(b, from, t, out, best, s);
     if (sweep < out.size()) best = sweep;
   }
   if (chosen != nullptr) *chosen = best;
   return out[best].value;
+}
+
+std::size_t InfotaxisPolicy::nearest_of_ties(const inference::BeliefView& b, const std::vector<Scored>& scores,
+                                             std::size_t best, const Settings& s) const {
+  std::size_t nearest = scores.size();
+  double nearest_steps = 0.0;
+  for (std::size_t i = 0; i < scores.size(); ++i) {
+    if (!scores[i].allowed || scores[i].value > scores[best].value + s.tie_margin) continue;
+    const double steps = inference::expected_steps(b, *world_, scores[i].destination).mean_steps;
+    if (nearest == scores.size() || better(steps, nearest_steps)) {
+      nearest = i;
+      nearest_steps = steps;
+    }
+  }
+  return nearest;  // `best` itself is within the margin, so some move is
 }
 
 // The stall of a strand rule (budget or odds): every move out of the row is ruled out, and the move chosen

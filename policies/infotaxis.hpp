@@ -45,6 +45,15 @@
 //                    source; pulls the planner toward the mass (0 = pure infotaxis).
 //   horizon          moves looked ahead, with an exhaustive tree over moves and outcomes
 //                    (1 = greedy, as published; cost grows as (moves x outcomes)^horizon).
+//   lookahead_upwind 1: a horizon > 1 planner's tree continues below its first move with the
+//                    upwind moves only (diagonals included; the world must have a wind),
+//                    so a move is valued by the best way out of the row after it, at half
+//                    the cost of the whole tree on the lattice; 0 = every move.
+//   tie_margin       nats: among the allowed moves whose value is within this of the best,
+//                    the one whose destination is nearest the posterior mass (fewest
+//                    expected steps to a reachable source) is chosen, so that a planner
+//                    whose moves teach almost alike walks toward the mass instead of by
+//                    World::moves() order; 0 = no such tie-break.
 //   discount         how a horizon > 1 planner mixes the costs: the value of a move is
 //                    (1 - discount) * its own cost + discount * the expected best value
 //                    of the rest of the tree; 0 chooses exactly as horizon 1, 1 values
@@ -81,6 +90,10 @@ class InfotaxisPolicy final : public Policy {
 
   std::string name() const override { return std::string(kName); }
   BeliefNeed needs() const override { return BeliefNeed::posterior; }
+  // A wind, when lookahead_upwind is set (in `parameters`, which may be another policy's
+  // set of the same names).
+  static WorldNeeds world_needs_of(const ParameterSet& parameters);
+  WorldNeeds world_needs() const override { return world_needs_of(parameters_); }
   void reset(const EpisodeStart& start) override;
   // Throws std::logic_error without a posterior.
   Decision act(const Knowledge& k) override;
@@ -115,15 +128,27 @@ class InfotaxisPolicy final : public Policy {
     double stall_gain = 1e-3;
     double distance_weight = 0.0;
     int horizon = 1;
+    bool lookahead_upwind = false;
+    double tie_margin = 0.0;
     double discount = 1.0;
     double entropy_tolerance = 0.0;
   };
-  Settings settings() const;
+  // The parameters as a Settings, read again only when they have changed since the last
+  // decision (by ParameterSet::revision): a lookup by name for each of a dozen values is a
+  // tenth of a decision on the standard isotropic grid.
+  const Settings& settings();
+  Settings settings_{};
+  std::uint64_t settings_revision_ = ~std::uint64_t{0};
 
   // The one-step cost of every move from `from` under belief `b`, and the value of the
   // best one looking `depth` moves ahead.
   double best_value(const inference::BeliefView& b, plume::Site from, int depth, const Settings& s,
                     std::vector<Scored>* scores, std::size_t* chosen);
+
+  // tie_margin's choice: among the allowed moves within the margin of `best`'s value, the
+  // one nearest the posterior mass (the first in World::moves() order on a tie).
+  std::size_t nearest_of_ties(const inference::BeliefView& b, const std::vector<Scored>& scores, std::size_t best,
+                              const Settings& s) const;
 
   // The step along the row that ends a budget stall (see stall_gain), as an index into
   // scores; scores.size() when the planner is not stalled.
@@ -137,6 +162,12 @@ class InfotaxisPolicy final : public Policy {
     std::vector<inference::Posterior::Segment> segments;
   };
   std::vector<Scratch> scratch_;
+  // Each level's moves and their destinations, reused across decisions.
+  struct LevelMoves {
+    std::vector<plume::Move> moves;
+    std::vector<plume::Site> destinations;
+  };
+  std::vector<LevelMoves> levels_;
   // The bounded look: the far field of the likelihood at the tolerance's theta (immutable,
   // so clones may share it) and this clone's choice of negligible rows.
   inference::FarFieldCut far_field_cut(const inference::BeliefView& b, const Settings& s);

@@ -3,6 +3,7 @@
 
 #include "plume/numbers.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
@@ -40,6 +41,7 @@ void ParameterSet::declare(ParameterSpec spec) {
   }
   values_[spec.name] = spec.default_value;
   specs_.push_back(std::move(spec));
+  ++revision_;
 }
 
 void ParameterSet::set(const std::string& name, double value) {
@@ -55,6 +57,7 @@ void ParameterSet::set(const std::string& name, double value) {
     throw std::invalid_argument("parameter '" + name + "' takes whole numbers only, got " + show(value));
   }
   values_[name] = value;
+  ++revision_;
 }
 
 double ParameterSet::get(const std::string& name) const {
@@ -78,8 +81,17 @@ std::vector<std::pair<std::string, double>> ParameterSet::values() const {
   return out;
 }
 
+ParameterSet& ParameterSet::operator=(const ParameterSet& other) {
+  const std::uint64_t next = std::max(revision_, other.revision_) + 1;
+  specs_ = other.specs_;
+  values_ = other.values_;
+  revision_ = next;
+  return *this;
+}
+
 void ParameterSet::reset_to_defaults() {
   for (const ParameterSpec& s : specs_) values_[s.name] = s.default_value;
+  ++revision_;
 }
 
 }  // namespace olfsearch::policies

@@ -3,6 +3,7 @@
 // A policy's numeric parameters, declared once (name, default, bounds, meaning) and then
 // read by the command line, config files, reports and the tuner.
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -20,6 +21,12 @@ struct ParameterSpec {
 
 class ParameterSet {
  public:
+  ParameterSet() = default;
+  ParameterSet(const ParameterSet&) = default;
+  // An assigned set's revision moves past both sets', so that nothing cached from the
+  // values it held before can pass for current.
+  ParameterSet& operator=(const ParameterSet& other);
+
   // Throws std::logic_error for a duplicate name or a default outside its bounds.
   void declare(ParameterSpec spec);
 
@@ -36,9 +43,15 @@ class ParameterSet {
   std::vector<std::pair<std::string, double>> values() const;
   void reset_to_defaults();
 
+  // Counts the changes made to this set (declarations, values set, resets, assignments);
+  // a copy made by construction keeps its original's count. A policy that reads its values into a struct at every decision
+  // reads them again only when the count has moved: get() looks a name up.
+  std::uint64_t revision() const { return revision_; }
+
  private:
   std::vector<ParameterSpec> specs_;
   std::map<std::string, double> values_;
+  std::uint64_t revision_ = 0;
 };
 
 }  // namespace olfsearch::policies

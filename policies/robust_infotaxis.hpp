@@ -34,7 +34,7 @@ class RobustInfotaxisPolicy final : public Policy {
 
   std::string name() const override { return std::string(kName); }
   BeliefNeed needs() const override { return planner_.needs(); }
-  WorldNeeds world_needs() const override { return planner_.world_needs(); }
+  WorldNeeds world_needs() const override { return InfotaxisPolicy::world_needs_of(parameters_); }
   void reset(const EpisodeStart& start) override;
   Decision act(const Knowledge& k) override { return planner_.act(k); }
   std::unique_ptr<Policy> clone() const override { return std::make_unique<RobustInfotaxisPolicy>(*this); }

@@ -55,9 +55,9 @@ struct BatchError : std::runtime_error {
 struct BatchRequest {
   std::string command;                   // "evaluate", "tune", ...: recorded in the store
   nlohmann::json job = nlohmann::json::object();  // what identifies the command's work, for the checkpoint
-  std::filesystem::path checkpoint;      // empty: none
-  std::filesystem::path store;           // empty: none
-  std::string command_line;              // recorded in the store; empty: this process's
+  std::filesystem::path checkpoint{};    // empty: none
+  std::filesystem::path store{};         // empty: none
+  std::string command_line{};            // recorded in the store; empty: this process's
 };
 
 // What the checkpoint held when it was opened.

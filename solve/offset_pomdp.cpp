@@ -99,7 +99,7 @@ Tables tables_for(const inference::OffsetBox& box, const std::vector<plume::Offs
                   plume::Site reference, const inference::Likelihood& likelihood) {
   const OffsetPomdp shape(box, moves, std::vector<std::int32_t>(moves.size() * box.volume(), 0),
                           {Eigen::ArrayXd::Zero(static_cast<Eigen::Index>(box.volume()))}, 0.0,
-                          {OffsetPomdp::StartBelief{1.0, {}, ""}}, "");
+                          {OffsetPomdp::StartBelief{1.0, {}, "", plume::Observation::nothing()}}, "");
   const auto S = static_cast<std::int32_t>(box.volume());
   Tables t;
   t.next.resize(moves.size() * static_cast<std::size_t>(S));
@@ -142,7 +142,7 @@ OffsetPomdp isotropic_pomdp(const eval::Scenario& scenario, const plume::Isotrop
   const inference::OffsetBox box = lk.box();
   const std::vector<plume::Offset> moves = move_offsets(world);
   Tables t = tables_for(box, moves, world, centre, lk);
-  const OffsetPomdp shape(box, moves, t.next, t.outcomes, 0.0, {OffsetPomdp::StartBelief{1.0, {}, ""}}, "");
+  const OffsetPomdp shape(box, moves, t.next, t.outcomes, 0.0, {OffsetPomdp::StartBelief{1.0, {}, "", plume::Observation::nothing()}}, "");
   for (const auto& [h, prior] : priors) {
     starts.push_back({law[static_cast<std::size_t>(h)], shape.belief_from(prior, centre), "h0=" + std::to_string(h),
                       plume::Observation::hit_count(h)});
@@ -170,7 +170,7 @@ OffsetPomdp lattice_pomdp(const eval::Scenario& scenario, const PomdpOptions& op
   if (priors.empty()) throw std::invalid_argument("no first contact is possible at the start " + plume::to_string(r0));
   const inference::Likelihood& lk = priors.front().second.likelihood();
   Tables t = tables_for(box, moves, world, r0, lk);
-  const OffsetPomdp shape(box, moves, t.next, t.outcomes, 0.0, {OffsetPomdp::StartBelief{1.0, {}, ""}}, "");
+  const OffsetPomdp shape(box, moves, t.next, t.outcomes, 0.0, {OffsetPomdp::StartBelief{1.0, {}, "", plume::Observation::nothing()}}, "");
   // The law of the first contact's direction at the true source (the origin): the model's.
   std::vector<OffsetPomdp::StartBelief> starts;
   double total = 0.0;

@@ -287,7 +287,9 @@ void expect_trim_within_its_bound(const std::string& spec, plume::Site start, lo
   }
   EXPECT_GT(largest, 0.0) << where << ": the trimmed pmf must differ somewhere";
   for (const double q : {0.1, 0.5, 0.9}) {
-    if (trimmed.quantile_is_exact(q)) EXPECT_EQ(trimmed.quantile(q), full.quantile(q)) << where << ", q = " << q;
+    if (trimmed.quantile_is_exact(q)) {
+      EXPECT_EQ(trimmed.quantile(q), full.quantile(q)) << where << ", q = " << q;
+    }
   }
   EXPECT_TRUE(trimmed.quantile_is_exact(0.5)) << where << ": a trim this small must leave the median exact";
 }

@@ -37,7 +37,9 @@ Path walked(plume::Site vertex, const SweepSpan& span) {
     if (static_cast<long>(path.sites.size()) > kLongest) break;
   }
   path.end = walker.end();
-  if (path.end == PathEnd::source) EXPECT_EQ(walker.source_offset() + 1, static_cast<long>(path.sites.size()));
+  if (path.end == PathEnd::source) {
+    EXPECT_EQ(walker.source_offset() + 1, static_cast<long>(path.sites.size()));
+  }
   return path;
 }
 

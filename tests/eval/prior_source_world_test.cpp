@@ -168,7 +168,9 @@ TEST(PriorSourceScenario, HoldsTheStrandOddsBoundForTheSourcesOfEachDistance) {
       ++g.episodes;
       g.misses += r.found() ? 0 : 1;
       // The source drawn here is the episode's: no search is shorter than its rows.
-      if (r.found()) EXPECT_GE(r.steps, first.searcher.y - first.source.y);
+      if (r.found()) {
+        EXPECT_GE(r.steps, first.searcher.y - first.source.y);
+      }
     }
     return groups;
   };

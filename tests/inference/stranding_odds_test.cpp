@@ -119,7 +119,9 @@ TEST(RowMasses, SplitEachRowIntoBlocksOfEqualMassThatCoverIt) {
       total += b.mass[j];
       // Each block but the last closes on the first cell that reaches its share, so it
       // exceeds the share by less than one cell.
-      if (j + 1 < b.mass.size()) EXPECT_LT(b.mass[j], m.at(y, 0) / kBlocks + largest_cell + 1e-15);
+      if (j + 1 < b.mass.size()) {
+        EXPECT_LT(b.mass[j], m.at(y, 0) / kBlocks + largest_cell + 1e-15);
+      }
     }
     EXPECT_NEAR(total, m.at(y, 0), 1e-12);
     split_rows += b.mass.size() == static_cast<std::size_t>(kBlocks) ? 1 : 0;

@@ -24,7 +24,7 @@ TEST(WindyParams, DefaultsAreThePublishedMediumDetectionsSetting) {
 
 TEST(WindyParams, LambdaIsTheAdvectionDiffusionLengthInCells) {
   // lambda = sqrt(D tau / (1 + V^2 tau / (4 D))) with D = 1, dx = 1, V = V_bar, tau = tau_bar / V^2.
-  for (const auto [v, tau] : {std::pair{2.0, 150.0}, std::pair{0.5, 3.0}, std::pair{4.0, 10.0}}) {
+  for (const auto& [v, tau] : {std::pair{2.0, 150.0}, std::pair{0.5, 3.0}, std::pair{4.0, 10.0}}) {
     WindyParams p;
     p.v_bar = v;
     p.tau_bar = tau;

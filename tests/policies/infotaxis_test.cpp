@@ -3,6 +3,7 @@
 // posterior copies updated per outcome, and the lookahead's consistency with the one-step planner.
 #include "policies/infotaxis.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -19,6 +20,7 @@
 #include "plume/lattice_world.hpp"
 #include "inference/move_evaluation.hpp"
 #include "plume/world.hpp"
+#include "policies/world_needs.hpp"
 
 namespace olfsearch::policies {
 namespace {
@@ -159,12 +161,15 @@ TEST(Infotaxis, TwoStepLookaheadWithZeroDiscountChoosesAsTheOneStepPlanner) {
   }
 }
 
-TEST(Infotaxis, TwoStepLookaheadValuesEqualAnExplicitTree) {
-  // horizon 2, discount 1: value(m1) = sum_k1 P(k1) min_m2 E[H after m2] computed here with
-  // explicit posterior copies.
+// Checks a horizon-2 planner (discount 1) against the explicit tree: value(m1) =
+// sum_k1 P(k1) min_m2 E[H after m2], with explicit posterior copies, m2 among the moves that
+// `second` keeps.
+template <class Second>
+void expect_two_step_values_of_an_explicit_tree(bool upwind_only, Second second) {
   const Episode e = small_episode("exact", 3, 2);
   InfotaxisPolicy two;
   two.set("horizon", 2);
+  two.set("lookahead_upwind", upwind_only ? 1 : 0);
   two.reset({e.world.get(), e.position, Observation::nothing(), 3});
   Knowledge k;
   k.world = e.world.get();
@@ -172,7 +177,7 @@ TEST(Infotaxis, TwoStepLookaheadValuesEqualAnExplicitTree) {
   k.posterior = &e.posterior;
   two.act(k);
   const auto& scores = two.last_scores();
-  ASSERT_EQ(scores.size(), e.world->moves().size());
+  ASSERT_EQ(scores.size(), e.world->moves().size());  // the root weighs every move
   for (const auto& scored : scores) {
     const inference::Predictive pred = e.posterior.predictive(scored.destination);
     double value = 0.0;
@@ -183,12 +188,126 @@ TEST(Infotaxis, TwoStepLookaheadValuesEqualAnExplicitTree) {
       after.update(scored.destination, e.posterior.likelihood().outcome(k1));
       double best = INFINITY;
       for (const plume::Move m2 : e.world->moves()) {
+        if (!second(m2)) continue;
         best = std::min(best, brute_force_expected_entropy(after, e.world->apply(scored.destination, m2)));
       }
       value += p1 * best;
     }
     EXPECT_NEAR(scored.value, value, 1e-9) << plume::to_string(scored.move);
   }
+}
+
+TEST(Infotaxis, TwoStepLookaheadValuesEqualAnExplicitTree) {
+  expect_two_step_values_of_an_explicit_tree(false, [](plume::Move) { return true; });
+}
+
+TEST(Infotaxis, UpwindLookaheadValuesEqualAnExplicitTreeOverTheUpwindMoves) {
+  // The lattice's wind blows toward +y: its upwind moves have dy = -1.
+  expect_two_step_values_of_an_explicit_tree(true, [](plume::Move m) { return m.dy() == -1; });
+
+  // The fixture tells the trees apart: some move's best continuation stays in its row.
+  const Episode e = small_episode("exact", 3, 2);
+  const auto values = [&](bool upwind_only) {
+    InfotaxisPolicy two;
+    two.set("horizon", 2);
+    two.set("lookahead_upwind", upwind_only ? 1 : 0);
+    two.reset({e.world.get(), e.position, Observation::nothing(), 3});
+    Knowledge k;
+    k.world = e.world.get();
+    k.position = e.position;
+    k.posterior = &e.posterior;
+    two.act(k);
+    std::vector<double> out;
+    for (const auto& x : two.last_scores()) out.push_back(x.value);
+    return out;
+  };
+  const std::vector<double> all = values(false);
+  const std::vector<double> upwind = values(true);
+  bool differs = false;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    EXPECT_GE(upwind[i], all[i] - 1e-12);  // a minimum over fewer moves
+    differs = differs || upwind[i] > all[i] + 1e-9;
+  }
+  EXPECT_TRUE(differs);
+}
+
+TEST(Infotaxis, UpwindLookaheadNeedsAWindAndOnlyWithALookahead) {
+  InfotaxisPolicy p;
+  p.set("lookahead_upwind", 1);
+  EXPECT_FALSE(p.world_needs().wind);  // horizon 1: no tree to restrict
+  p.set("horizon", 2);
+  EXPECT_TRUE(p.world_needs().wind);
+  plume::IsotropicParams params;
+  params.dims = 2;
+  params.grid_size = 15;
+  const plume::IsotropicWorld isotropic(params);
+  EXPECT_FALSE(can_run_in(p.world_needs(), isotropic));
+}
+
+TEST(Infotaxis, TieMarginChoosesTheMoveNearestTheMassAmongThoseWithinIt) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const Episode e = small_episode("gauss", seed, 2);
+    Knowledge k;
+    k.world = e.world.get();
+    k.position = e.position;
+    k.posterior = &e.posterior;
+    const EpisodeStart start{e.world.get(), e.position, Observation::nothing(), seed};
+    InfotaxisPolicy plain;
+    plain.reset(start);
+    const plume::Move plain_move = plain.act(k).move;
+    for (const double margin : {1e-3, 0.05, 10.0}) {
+      InfotaxisPolicy tied;
+      tied.set("tie_margin", margin);
+      tied.reset(start);
+      tied.act(k);
+      const auto& scores = tied.last_scores();
+      const std::size_t chosen = tied.last_choice();
+      double best = INFINITY;
+      for (const auto& x : scores) best = std::min(best, x.value);
+      ASSERT_LE(scores[chosen].value, best + margin) << "seed " << seed << " margin " << margin;
+      const inference::BeliefView view = inference::BeliefView::of(e.posterior);
+      const double steps = inference::expected_steps(view, *e.world, scores[chosen].destination).mean_steps;
+      for (const auto& x : scores) {
+        if (x.value > best + margin) continue;
+        EXPECT_GE(inference::expected_steps(view, *e.world, x.destination).mean_steps, steps - 1e-9)
+            << "seed " << seed << " margin " << margin << " " << plume::to_string(x.move);
+      }
+      // With the values of the other moves far beyond the margin the choice is the plain one.
+      bool alone = true;
+      for (const auto& x : scores) {
+        if (x.move != plain_move && x.value <= best + margin) alone = false;
+      }
+      if (alone) {
+        EXPECT_EQ(scores[chosen].move, plain_move) << "seed " << seed;
+      }
+    }
+  }
+}
+
+TEST(Infotaxis, AParameterSetBetweenDecisionsRulesTheNextOne) {
+  // The planner keeps its parameters read between decisions: a value set after a decision
+  // must still rule the next one. A cap of 0 rules out every move that strands mass.
+  const Episode e = small_episode("gauss", 2, 1);
+  InfotaxisPolicy p;
+  p.reset({e.world.get(), e.position, Observation::nothing(), 2});
+  Knowledge k;
+  k.world = e.world.get();
+  k.position = e.position;
+  k.posterior = &e.posterior;
+  p.act(k);
+  const bool any_ruled_out = std::any_of(p.last_scores().begin(), p.last_scores().end(),
+                                         [](const InfotaxisPolicy::Scored& x) { return !x.allowed; });
+  ASSERT_FALSE(any_ruled_out);
+  p.set("strand_cap", 0.0);
+  p.act(k);
+  bool ruled_out = false;
+  for (const auto& x : p.last_scores()) {
+    if (x.stranded > 0.0) {
+      EXPECT_FALSE(x.allowed) << plume::to_string(x.move);
+      ruled_out = true;
+    }
+  }
+  EXPECT_TRUE(ruled_out) << "the test needs a move that strands mass";
 }
 
 TEST(Infotaxis, StrandCapRulesOutMovesThatAbandonTooMuchMass) {
@@ -359,7 +478,9 @@ TEST(Infotaxis, StrandOddsRulesOutMovesByTheirRowsFactorBesideTheBudget) {
       const auto& scores = q.last_scores();
       const auto& chosen = scores[q.last_choice()];
       for (const auto& x : scores) {
-        if (x.move.dy() == 0) EXPECT_EQ(x.stranding_factor, 0.0) << "a move along the row strands no row";
+        if (x.move.dy() == 0) {
+          EXPECT_EQ(x.stranding_factor, 0.0) << "a move along the row strands no row";
+        }
         const bool by_odds = x.stranding_factor <= kOdds;
         const bool by_budget = spent_before + x.newly_stranded <= kBudget + 1e-12;
         EXPECT_EQ(x.allowed, by_odds || by_budget);

@@ -79,6 +79,32 @@ TEST(ParameterSet, AFailedSetLeavesTheValueUnchanged) {
   EXPECT_EQ(set.get("p_c"), 0.01);
 }
 
+TEST(ParameterSet, ItsRevisionMovesWithEveryChangeAndPastBothSetsOnAssignment) {
+  ParameterSet set = threshold_and_depth();
+  const std::uint64_t declared = set.revision();
+  set.set("p_c", 0.2);
+  const std::uint64_t after_set = set.revision();
+  EXPECT_GT(after_set, declared);
+  EXPECT_THROW(set.set("p_c", 2.0), std::invalid_argument);
+  EXPECT_EQ(set.revision(), after_set);  // a refused value changes nothing
+  set.reset_to_defaults();
+  EXPECT_GT(set.revision(), after_set);
+  const ParameterSet copy = set;
+  EXPECT_EQ(copy.revision(), set.revision());
+
+  // Two sets at the same revision with different values: the assigned one must not look
+  // unchanged to a cache of its own old values.
+  ParameterSet a = threshold_and_depth();
+  ParameterSet b = threshold_and_depth();
+  b.set("p_c", 0.5);
+  a.set("p_c", 0.3);
+  ASSERT_EQ(a.revision(), b.revision());
+  const std::uint64_t before = a.revision();
+  a = b;
+  EXPECT_GT(a.revision(), before);
+  EXPECT_EQ(a.get("p_c"), 0.5);
+}
+
 TEST(ParameterSet, RefusesABadDeclarationAsAProgrammingError) {
   ParameterSet set = threshold_and_depth();
   EXPECT_THROW(set.declare({.name = "p_c", .default_value = 0.5, .lower = 0, .upper = 1, .meaning = "x"}), std::logic_error);

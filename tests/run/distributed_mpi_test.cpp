@@ -74,7 +74,9 @@ TEST(EvaluateOverTwoRanks, RankZeroGetsTheRecordsOfOneProcess) {
   }
   // The other rank ran a share of the episodes, and rank 0 the rest.
   EXPECT_GE(run.ran_elsewhere, 2 * kChunk);
-  if (process_rank() == 0) EXPECT_EQ(load.episodes + run.ran_elsewhere, kEpisodes);
+  if (process_rank() == 0) {
+    EXPECT_EQ(load.episodes + run.ran_elsewhere, kEpisodes);
+  }
 }
 
 TEST(EvaluateOverTwoRanks, ARankOtherThanZeroHoldsAtMostOneChunk) {
@@ -91,7 +93,9 @@ TEST(EvaluateOverTwoRanks, ARankOtherThanZeroHoldsAtMostOneChunk) {
   }
   // Together the ranks ran every episode once: rank 0 tells the others how many it ran.
   const std::uint64_t ran_on_zero = from_output_process(process_rank() == 0 ? load.episodes : 0);
-  if (process_rank() != 0) EXPECT_EQ(ran_on_zero + load.episodes, kEpisodes);
+  if (process_rank() != 0) {
+    EXPECT_EQ(ran_on_zero + load.episodes, kEpisodes);
+  }
 }
 
 TEST(EvaluateOverTwoRanks, AResumedRunKeepsTheFinishedRecordsOnRankZero) {
