@@ -47,8 +47,9 @@
 //                    (1 = greedy, as published; cost grows as (moves x outcomes)^horizon).
 //   lookahead_upwind 1: a horizon > 1 planner's tree continues below its first move with the
 //                    upwind moves only (diagonals included; the world must have a wind),
-//                    so a move is valued by the best way out of the row after it, at half
-//                    the cost of the whole tree on the lattice; 0 = every move.
+//                    so a move is valued by the best way out of the row after it (the
+//                    tree's children, one posterior copy each, are as many as without
+//                    it); 0 = every move.
 //   tie_margin       nats: among the allowed moves whose value is within this of the best,
 //                    the one whose destination is nearest the posterior mass (fewest
 //                    expected steps to a reachable source) is chosen, so that a planner
@@ -134,8 +135,8 @@ class InfotaxisPolicy final : public Policy {
     double entropy_tolerance = 0.0;
   };
   // The parameters as a Settings, read again only when they have changed since the last
-  // decision (by ParameterSet::revision): a lookup by name for each of a dozen values is a
-  // tenth of a decision on the standard isotropic grid.
+  // decision (by ParameterSet::revision): a lookup by name for each of a dozen values was
+  // about 15% of a decision on the standard isotropic grid (docs/performance.md).
   const Settings& settings();
   Settings settings_{};
   std::uint64_t settings_revision_ = ~std::uint64_t{0};
