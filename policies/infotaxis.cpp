@@ -8,6 +8,7 @@
 #include <optional>
 #include <span>
 #include <stdexcept>
+#include <string>
 
 namespace olfsearch::policies {
 
@@ -82,6 +83,10 @@ inference::FarFieldCut InfotaxisPolicy::far_field_cut(const inference::BeliefVie
 }
 
 void InfotaxisPolicy::reset(const EpisodeStart& start) {
+  if (start.world != nullptr && !can_run_in(world_needs(), *start.world)) {
+    throw std::invalid_argument("lookahead_upwind=1 looks ahead over the moves against the wind, which world '" +
+                                start.world->name() + "' does not have");
+  }
   world_ = start.world;
   scores_.clear();
   spent_ = 0.0;

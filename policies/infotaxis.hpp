@@ -92,7 +92,7 @@ class InfotaxisPolicy final : public Policy {
   std::string name() const override { return std::string(kName); }
   BeliefNeed needs() const override { return BeliefNeed::posterior; }
   // A wind, when lookahead_upwind is set (in `parameters`, which may be another policy's
-  // set of the same names).
+  // set of the same names); reset() refuses a world without one then.
   static WorldNeeds world_needs_of(const ParameterSet& parameters);
   WorldNeeds world_needs() const override { return world_needs_of(parameters_); }
   void reset(const EpisodeStart& start) override;

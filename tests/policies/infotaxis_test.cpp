@@ -242,6 +242,15 @@ TEST(Infotaxis, UpwindLookaheadNeedsAWindAndOnlyWithALookahead) {
   params.grid_size = 15;
   const plume::IsotropicWorld isotropic(params);
   EXPECT_FALSE(can_run_in(p.world_needs(), isotropic));
+  // And the episode is refused at its start, with the world named, not run as a whole tree.
+  try {
+    p.reset({&isotropic, isotropic.centre(), Observation::hit_count(1), 1});
+    ADD_FAILURE() << "reset ran an upwind lookahead in a world without a wind";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'isotropic'"), std::string::npos) << e.what();
+  }
+  p.set("horizon", 1);
+  EXPECT_NO_THROW(p.reset({&isotropic, isotropic.centre(), Observation::hit_count(1), 1}));
 }
 
 TEST(Infotaxis, TieMarginChoosesTheMoveNearestTheMassAmongThoseWithinIt) {
