@@ -126,9 +126,13 @@ double InfotaxisPolicy::best_value(const inference::BeliefView& b, plume::Site f
   std::vector<Scored>& out = scores != nullptr ? *scores : local;
   out.clear();
 
-  // Below the root, lookahead_upwind keeps the moves against the wind (world_needs asks
-  // for one); the root always weighs every move.
-  const std::optional<plume::Offset> wind = world_->wind();
+  // Below the root, lookahead_upwind keeps the moves against the wind (reset refuses a
+  // world without one); the root always weighs every move.
+  const std::optional<plume::Offset> wind = !root && s.lookahead_upwind ? world_->wind() : std::nullopt;
+  const auto weighed = [&](plume::Move m) {
+    const plume::Offset d = m.offset();
+    return !wind || d.x * wind->x + d.y * wind->y + d.z * wind->z < 0;
+  };
   // The root sizes the levels' scratch once, so that no deeper call moves it.
   if (levels_.size() < level + 1) levels_.resize(level + 1);
   std::vector<plume::Move>& kept = levels_[level].moves;
@@ -136,10 +140,9 @@ double InfotaxisPolicy::best_value(const inference::BeliefView& b, plume::Site f
   kept.clear();
   destinations.clear();
   for (const plume::Move m : moves) {
-    if (root || !s.lookahead_upwind || !wind || m.dx() * wind->x + m.dy() * wind->y + m.dz() * wind->z < 0) {
-      kept.push_back(m);
-      destinations.push_back(world_->apply(from, m));
-    }
+    if (!weighed(m)) continue;
+    kept.push_back(m);
+    destinations.push_back(world_->apply(from, m));
   }
   // Only the expected entropies are needed here, never the entropy after each outcome.
   // The bounded look serves the move made; a lookahead's hypothetical beliefs stay exact.

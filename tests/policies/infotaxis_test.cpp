@@ -164,9 +164,8 @@ TEST(Infotaxis, TwoStepLookaheadWithZeroDiscountChoosesAsTheOneStepPlanner) {
 // Checks a horizon-2 planner (discount 1) against the explicit tree: value(m1) =
 // sum_k1 P(k1) min_m2 E[H after m2], with explicit posterior copies, m2 among the moves that
 // `second` keeps.
-template <class Second>
-void expect_two_step_values_of_an_explicit_tree(bool upwind_only, Second second) {
-  const Episode e = small_episode("exact", 3, 2);
+// The root's scores of a horizon-2 planner at the fixture of the explicit-tree tests.
+std::vector<InfotaxisPolicy::Scored> two_step_scores(const Episode& e, bool upwind_only) {
   InfotaxisPolicy two;
   two.set("horizon", 2);
   two.set("lookahead_upwind", upwind_only ? 1 : 0);
@@ -176,7 +175,13 @@ void expect_two_step_values_of_an_explicit_tree(bool upwind_only, Second second)
   k.position = e.position;
   k.posterior = &e.posterior;
   two.act(k);
-  const auto& scores = two.last_scores();
+  return two.last_scores();
+}
+
+template <class Second>
+void expect_two_step_values_of_an_explicit_tree(bool upwind_only, Second second) {
+  const Episode e = small_episode("exact", 3, 2);
+  const std::vector<InfotaxisPolicy::Scored> scores = two_step_scores(e, upwind_only);
   ASSERT_EQ(scores.size(), e.world->moves().size());  // the root weighs every move
   for (const auto& scored : scores) {
     const inference::Predictive pred = e.posterior.predictive(scored.destination);
@@ -207,26 +212,13 @@ TEST(Infotaxis, UpwindLookaheadValuesEqualAnExplicitTreeOverTheUpwindMoves) {
 
   // The fixture tells the trees apart: some move's best continuation stays in its row.
   const Episode e = small_episode("exact", 3, 2);
-  const auto values = [&](bool upwind_only) {
-    InfotaxisPolicy two;
-    two.set("horizon", 2);
-    two.set("lookahead_upwind", upwind_only ? 1 : 0);
-    two.reset({e.world.get(), e.position, Observation::nothing(), 3});
-    Knowledge k;
-    k.world = e.world.get();
-    k.position = e.position;
-    k.posterior = &e.posterior;
-    two.act(k);
-    std::vector<double> out;
-    for (const auto& x : two.last_scores()) out.push_back(x.value);
-    return out;
-  };
-  const std::vector<double> all = values(false);
-  const std::vector<double> upwind = values(true);
+  const std::vector<InfotaxisPolicy::Scored> all = two_step_scores(e, false);
+  const std::vector<InfotaxisPolicy::Scored> upwind = two_step_scores(e, true);
+  ASSERT_EQ(all.size(), upwind.size());
   bool differs = false;
   for (std::size_t i = 0; i < all.size(); ++i) {
-    EXPECT_GE(upwind[i], all[i] - 1e-12);  // a minimum over fewer moves
-    differs = differs || upwind[i] > all[i] + 1e-9;
+    EXPECT_GE(upwind[i].value, all[i].value - 1e-12);  // a minimum over fewer moves
+    differs = differs || upwind[i].value > all[i].value + 1e-9;
   }
   EXPECT_TRUE(differs);
 }
