@@ -3,6 +3,7 @@
 // written as a solution file for the `perseus` and `qmdp` policies of `compare` and
 // `evaluate` (--solution FILE). One line per iteration on stderr: the vectors and the
 // bounds on the optimal mean cost from the first contact.
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
@@ -20,6 +21,7 @@
 #include "solve/offset_pomdp.hpp"
 #include "solve/solver.hpp"
 #include "solve/sweep_graph.hpp"
+#include "solve/sweep_relaxation.hpp"
 
 namespace olfsearch::cli {
 
@@ -41,6 +43,8 @@ struct SolveCommandOptions {
   std::string lower_depth = "0";
   std::string target_gap = "0.0001";
   std::string first_vectors = "blind";
+  bool sweep_bound = false;
+  std::string sweep_margin = "-1";
 };
 
 double parse_cost(const std::string& text) {
@@ -55,6 +59,23 @@ std::string percent(double upper, double lower) {
   std::ostringstream os;
   os << std::fixed << std::setprecision(2) << 100.0 * (upper - lower) / upper << "%";
   return os.str();
+}
+
+// The lower bound that charges the sweeps (solve/sweep_relaxation.hpp) and, for scale, the
+// cone's exact cost in the same model: its policy graph in a box wide enough that its
+// moves never clamp an offset.
+void report_sweep_bound(const eval::Scenario& scenario, const solve::SweepRelaxationOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  const solve::SweepRelaxationBound bound = solve::sweep_relaxation_bound(scenario, options);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  solve::PomdpOptions wide;
+  wide.crosswind_margin = 2 * eval::lattice_scenario_config(scenario.to_json()).resolved_prior_depth() + 2;
+  const solve::OffsetPomdp unclamped = solve::make_offset_pomdp(scenario, wide);
+  const double cone = solve::sweep_policy_graph(unclamped, scenario, "cone").start_value(unclamped);
+  std::cout << "lower bound that charges the sweeps (the unclamped lattice, stranding forbidden): " << std::setprecision(6)
+            << bound.value << " at the starts (" << bound.blocks << " blocks, " << bound.states << " states, margin "
+            << bound.margin << ", " << std::setprecision(3) << seconds << " s); the cone's cost in the same model "
+            << std::setprecision(6) << cone << ", x" << std::setprecision(4) << cone / bound.value << " the bound\n";
 }
 
 void run_solve(const SolveCommandOptions& o) {
@@ -76,7 +97,17 @@ void run_solve(const SolveCommandOptions& o) {
   options.validate();
   const double discount = parse_real(o.export_discount, "--export-discount");
   if (!(discount > 0.0 && discount <= 1.0)) throw UsageError("--export-discount must lie in (0, 1]");
-  if (o.out.empty() && o.export_pomdp.empty()) throw UsageError("solve needs --out FILE or --export-pomdp FILE");
+  if (o.out.empty() && o.export_pomdp.empty() && !o.sweep_bound) {
+    throw UsageError("solve needs --out FILE, --export-pomdp FILE or --sweep-bound");
+  }
+  solve::SweepRelaxationOptions sweep_options;
+  sweep_options.margin = static_cast<int>(parse_integer(o.sweep_margin, "--sweep-margin", -1, 10000));
+  if (o.sweep_bound && scenario.world->name() != "lattice") {
+    throw UsageError("--sweep-bound needs the lattice world (it charges the sweeps of its rows)");
+  }
+  if (o.sweep_bound && std::isfinite(pomdp_options.stranded_cost)) {
+    throw UsageError("--sweep-bound needs stranding forbidden (--stranded-cost inf): its rule is what a finite cost lifts");
+  }
   // Unwritable paths fail before any work.
   for (const std::string* path : {&o.out, &o.export_pomdp}) {
     if (path->empty()) continue;
@@ -95,8 +126,9 @@ void run_solve(const SolveCommandOptions& o) {
   if (!o.export_pomdp.empty()) {
     solve::export_cassandra(pomdp, o.export_pomdp, discount);
     std::cerr << "wrote " << o.export_pomdp << "\n";
-    if (o.out.empty()) return;
   }
+  if (o.sweep_bound) report_sweep_bound(scenario, sweep_options);
+  if (o.out.empty()) return;
   const auto progress = [](const solve::IterationReport& r) {
     std::cerr << "iteration " << r.iteration << ": " << r.vectors << " vectors, " << r.backups << " backups, cost in ["
               << std::setprecision(6) << r.lower << ", " << r.upper << "], gap " << percent(r.upper, r.lower) << ", "
@@ -153,6 +185,14 @@ void add_solve_command(CLI::App& app) {
   command->add_option("--first-vectors", o->first_vectors,
                       "Lattice: Perseus's first vectors, the blind plan's, or also the cone's own policy graph")
       ->check(CLI::IsMember({"blind", "cone"}))
+      ->capture_default_str();
+  command->add_flag("--sweep-bound", o->sweep_bound,
+                    "Lattice: print the lower bound of a searcher told the source but bound to sweep every row that "
+                    "can still hold it, and the cone's cost in the same model");
+  command->add_option("--sweep-margin", o->sweep_margin,
+                      "Sites crosswind beyond the source row's possible ones where the sweep bound's state space is cut "
+                      "(past it a state counts only its distance to the source, which keeps the bound); -1: the prior's "
+                      "depth + 2")
       ->capture_default_str();
   command->callback([o] { run_solve(*o); });
 }

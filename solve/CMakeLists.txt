@@ -9,6 +9,7 @@ olfsearch_module(solve
     perseus.cpp
     sawtooth.cpp
     lookahead_bound.cpp
+    sweep_relaxation.cpp
     solve_checkpoint.cpp
     solver.cpp
     cassandra_export.cpp

@@ -15,6 +15,7 @@ void PomdpOptions::validate() const {
   if (std::isnan(stranded_cost) || stranded_cost < 0.0) {
     throw std::invalid_argument("the stranding cost must be >= 0 (or inf to forbid stranding)");
   }
+  if (crosswind_margin < 0) throw std::invalid_argument("the box's crosswind margin must be >= 0");
 }
 
 OffsetPomdp::OffsetPomdp(inference::OffsetBox box, std::vector<plume::Offset> moves, std::vector<std::int32_t> next,
@@ -154,7 +155,8 @@ OffsetPomdp isotropic_pomdp(const eval::Scenario& scenario, const plume::Isotrop
 OffsetPomdp lattice_pomdp(const eval::Scenario& scenario, const PomdpOptions& options) {
   const eval::LatticeScenarioConfig config = eval::lattice_scenario_config(scenario.to_json());
   const int D = config.resolved_prior_depth();
-  const inference::OffsetBox box{{-(D + 1), -(D + 1), 0}, {D + 1, 0, 0}};
+  const int half_width = D + 1 + options.crosswind_margin;
+  const inference::OffsetBox box{{-half_width, -(D + 1), 0}, {half_width, 0, 0}};
   const plume::Site r0 = config.start;
   const plume::World& world = *scenario.world;
   const std::vector<plume::Offset> moves = move_offsets(world);

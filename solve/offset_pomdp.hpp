@@ -48,8 +48,12 @@ struct Belief {
 struct PomdpOptions {
   // The lattice's cost of stranding the source; +infinity forbids it. Unused elsewhere.
   double stranded_cost = std::numeric_limits<double>::infinity();
+  // The lattice: sites added to the box's crosswind half-width D + 1 on either side. A box
+  // no policy's moves drive an offset out of is the unclamped lattice for that policy
+  // (solve/sweep_relaxation.hpp compares in that model). Unused elsewhere.
+  int crosswind_margin = 0;
 
-  // Throws std::invalid_argument for a NaN or negative cost.
+  // Throws std::invalid_argument for a NaN or negative cost or a negative margin.
   void validate() const;
 };
 
@@ -105,7 +109,8 @@ class OffsetPomdp {
 
 // The POMDP of a scenario: the isotropic benchmark (box [-(N - 1), N - 1] per used axis,
 // start beliefs one per first hit count h0 weighted by the world's law of h0) or the
-// lattice (box: x in [-(D + 1), D + 1], y in [-(D + 1), 0] for the prior depth D; start
+// lattice (box: x in [-(D + 1 + m), D + 1 + m], y in [-(D + 1), 0] for the prior depth D
+// and the crosswind margin m; start
 // beliefs one per direction of the first contact, weighted by the likelihood's law of
 // that direction at the start's true offset). Throws std::invalid_argument for a scenario
 // without a posterior or of another world, or invalid options.

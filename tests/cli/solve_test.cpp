@@ -68,6 +68,23 @@ TEST(SolveCommand, LowerDepthBoundsTheOptimumByALookaheadAndRefusesADepthOutOfRa
   expect_one_line_refusal(run(base + " --lower-depth two", dir), "--lower-depth expects a whole number");
 }
 
+// The sweep bound of the lattice at (0, 3) (tests/solve/sweep_relaxation_test.cpp holds
+// its values against the relaxation spelled out) needs no solution file; it is refused
+// where its rule does not hold.
+TEST(SolveCommand, SweepBoundPrintsTheBoundAndTheConesCostAndIsRefusedWhereItsRuleDoesNotHold) {
+  const ScratchDir dir;
+  const Result bound = run("solve --start 0,3 --sweep-bound", dir);
+  ASSERT_EQ(bound.status, 0) << bound.err;
+  EXPECT_THAT(bound.out, HasSubstr("lower bound that charges the sweeps (the unclamped lattice, stranding forbidden): 6.03165"));
+  EXPECT_THAT(bound.out, HasSubstr("the cone's cost in the same model 7.74613, x1.284 the bound"));
+  expect_one_line_refusal(run("solve" + kTiny + " --sweep-bound", dir), "--sweep-bound needs the lattice world");
+  expect_one_line_refusal(run("solve --start 0,3 --sweep-bound --stranded-cost 50", dir),
+                          "--sweep-bound needs stranding forbidden");
+  expect_one_line_refusal(run("solve --start 0,3 --sweep-bound --sweep-margin -2", dir),
+                          "--sweep-margin must lie in [-1, 10000], got -2");
+  expect_one_line_refusal(run("solve --start 0,3", dir), "solve needs --out FILE, --export-pomdp FILE or --sweep-bound");
+}
+
 TEST(SolveCommand, ResumesFromItsCheckpointToTheSameSolution) {
   const ScratchDir dir;
   const std::string ckpt = (dir / "run.ckpt").string();
