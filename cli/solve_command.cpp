@@ -14,6 +14,8 @@
 #include <sstream>
 #include <string>
 
+#include <unistd.h>
+
 #include "cli/command.hpp"
 #include "cli/options.hpp"
 #include "policies/alpha_vector_solution.hpp"
@@ -64,9 +66,19 @@ std::string percent(double upper, double lower) {
 // The lower bound that charges the sweeps (solve/sweep_relaxation.hpp) and, for scale, the
 // cone's exact cost in the same model: its policy graph in a box wide enough that its
 // moves never clamp an offset.
-void report_sweep_bound(const eval::Scenario& scenario, const solve::SweepRelaxationOptions& options) {
+void report_sweep_bound(const eval::Scenario& scenario, solve::SweepRelaxationOptions options) {
+  // On a terminal, one line rewritten in place; logs and pipes get the result alone.
+  const bool terminal = isatty(STDERR_FILENO) != 0;
+  if (terminal) {
+    options.progress = [](const solve::SweepRelaxationProgress& p) {
+      std::cerr << "\rsweep bound: " << p.blocks << " blocks, " << p.states << " states, " << p.sources_done << " of "
+                << p.sources << " sources, " << std::fixed << std::setprecision(0) << p.seconds << " s"
+                << std::defaultfloat << std::flush;
+    };
+  }
   const auto started = std::chrono::steady_clock::now();
   const solve::SweepRelaxationBound bound = solve::sweep_relaxation_bound(scenario, options);
+  if (terminal) std::cerr << "\n";
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   solve::PomdpOptions wide;
   wide.crosswind_margin = 2 * eval::lattice_scenario_config(scenario.to_json()).resolved_prior_depth() + 2;

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
+#include <functional>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -72,8 +74,10 @@ struct Choice {
 
 class RelaxedSearch {
  public:
-  RelaxedSearch(const inference::Likelihood& likelihood, int max_y, int x_lo, int x_hi, int margin, double tolerance)
-      : max_y_(max_y), x_lo_(x_lo), x_hi_(x_hi), margin_(margin), tolerance_(tolerance) {
+  // `tick` is called after every kTickBlocks blocks solved.
+  RelaxedSearch(const inference::Likelihood& likelihood, int max_y, int x_lo, int x_hi, int margin, double tolerance,
+                std::function<void()> tick)
+      : max_y_(max_y), x_lo_(x_lo), x_hi_(x_hi), margin_(margin), tolerance_(tolerance), tick_(std::move(tick)) {
     if (static_cast<std::size_t>(likelihood.outcome_count()) != kOutcomes) {
       throw std::invalid_argument("the sweep bound needs the lattice's four outcomes (nothing, a hit from each side)");
     }
@@ -215,15 +219,19 @@ class RelaxedSearch {
     }
     in_progress_.erase(id);
     states_ += n;
-    return memo_.emplace(id, std::move(b)).first->second;
+    const Block& solved = memo_.emplace(id, std::move(b)).first->second;
+    if (tick_ && memo_.size() % kTickBlocks == 0) tick_();
+    return solved;
   }
 
   static constexpr int kMaxSweeps = 100000;
+  static constexpr std::size_t kTickBlocks = 4096;
   int max_y_;
   int x_lo_;
   int x_hi_;
   int margin_;
   double tolerance_;
+  std::function<void()> tick_;
   std::vector<int> outcome_dx_;
   std::vector<std::vector<double>> probability_;
   std::unordered_map<std::uint64_t, Block> memo_;
@@ -318,15 +326,35 @@ SweepRelaxationBound sweep_relaxation_bound(const eval::Scenario& scenario, cons
   const int x_hi = U_max + margin + 2;
   check_likelihood(lk, depth, x_hi - x_lo);
 
-  RelaxedSearch search(lk, depth, x_lo, x_hi, margin, options.tolerance);
+  SweepRelaxationProgress progress;
+  for (const auto& row : starts) progress.sources += row.size();
+  const auto started = std::chrono::steady_clock::now();
+  auto last_report = started;
+  const RelaxedSearch* running = nullptr;
+  const auto report = [&](bool always) {
+    const auto now = std::chrono::steady_clock::now();
+    if (!options.progress || (!always && now - last_report < std::chrono::seconds(1))) return;
+    last_report = now;
+    progress.blocks = running->blocks();
+    progress.states = running->states();
+    progress.seconds = std::chrono::duration<double>(now - started).count();
+    options.progress(progress);
+  };
+  RelaxedSearch search(lk, depth, x_lo, x_hi, margin, options.tolerance, [&] { report(false); });
+  running = &search;
   SweepRelaxationBound out;
   out.margin = margin;
   for (std::size_t i = 0; i < starts.size(); ++i) {
     double v = 0.0;
-    for (const Start& s : starts[i]) v += s.p * search.value(s.y, s.U, s.V, s.x);
+    for (const Start& s : starts[i]) {
+      v += s.p * search.value(s.y, s.U, s.V, s.x);
+      ++progress.sources_done;
+      report(false);
+    }
     out.per_start.push_back(v);
     out.value += pomdp.starts()[i].weight * v;
   }
+  report(true);
   out.blocks = search.blocks();
   out.states = search.states();
   return out;

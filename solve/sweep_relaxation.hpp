@@ -48,17 +48,29 @@
 // for one with fewer rows, a tighter cone or fewer sites to visit, solved first.
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "eval/scenario.hpp"
 
 namespace olfsearch::solve {
 
+// How far a long bound has got (the states to value are not known in advance).
+struct SweepRelaxationProgress {
+  std::uint64_t blocks = 0;        // blocks solved so far
+  std::uint64_t states = 0;        // states valued so far
+  std::uint64_t sources_done = 0;  // start sources whose W is known
+  std::uint64_t sources = 0;       // start sources in all (the deepest come first and cost most)
+  double seconds = 0.0;
+};
+
 struct SweepRelaxationOptions {
   // Sites beyond [V, U] before the cut; -1: the prior's depth + 2.
   int margin = -1;
   // A block's value iteration stops once no value moves by more than this.
   double tolerance = 1e-12;
+  // Called about once a second while the bound is computed, if set.
+  std::function<void(const SweepRelaxationProgress&)> progress;
 };
 
 struct SweepRelaxationBound {

@@ -224,7 +224,9 @@ TEST(SweepRelaxation, LiesAboveTheDistanceToTheSourceAndBelowTheConesCost) {
     // The rule must bind: without it the searcher that knows the source walks straight to
     // it, and the bound would be that distance (the bound's own lowest value).
     EXPECT_GT(bound, rule_free + 1e-6) << "(" << x0 << ", " << y0 << ")";
-    EXPECT_GE(sweep_relaxation_bound(scenario, SweepRelaxationOptions{0, 1e-12}).value, rule_free * (1.0 - 1e-12));
+    SweepRelaxationOptions no_margin;
+    no_margin.margin = 0;
+    EXPECT_GE(sweep_relaxation_bound(scenario, no_margin).value, rule_free * (1.0 - 1e-12));
   }
 }
 
@@ -240,6 +242,28 @@ TEST(SweepRelaxation, AWiderCutNeverLowersTheBound) {
     EXPECT_GE(v, previous * (1.0 - 1e-12)) << "margin " << margin;
     previous = v;
   }
+}
+
+TEST(SweepRelaxation, ReportsItsProgressAndEndsWithTheWholeCount) {
+  std::vector<SweepRelaxationProgress> seen;
+  SweepRelaxationOptions options;
+  options.progress = [&](const SweepRelaxationProgress& p) { seen.push_back(p); };
+  const SweepRelaxationBound bound = sweep_relaxation_bound(lattice(0, 4), options);
+  ASSERT_FALSE(seen.empty());
+  for (std::size_t i = 1; i < seen.size(); ++i) {
+    EXPECT_GE(seen[i].blocks, seen[i - 1].blocks);
+    EXPECT_GE(seen[i].sources_done, seen[i - 1].sources_done);
+  }
+  EXPECT_EQ(seen.back().blocks, bound.blocks);
+  EXPECT_EQ(seen.back().states, bound.states);
+  EXPECT_EQ(seen.back().sources_done, seen.back().sources);
+  // The sources are the start beliefs' states.
+  std::size_t sources = 0;
+  const OffsetPomdp pomdp = make_offset_pomdp(lattice(0, 4), {});
+  for (const auto& start : pomdp.starts()) sources += start.belief.size();
+  EXPECT_EQ(seen.back().sources, sources);
+  // Without a callback the same bound, to the bit.
+  EXPECT_EQ(sweep_relaxation_bound(lattice(0, 4)).value, bound.value);
 }
 
 TEST(SweepRelaxation, RefusesWhatItCannotBound) {
