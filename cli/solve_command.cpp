@@ -114,6 +114,7 @@ void run_solve(const SolveCommandOptions& o) {
   }
   solve::SweepRelaxationOptions sweep_options;
   sweep_options.margin = static_cast<int>(parse_integer(o.sweep_margin, "--sweep-margin", -1, 10000));
+  if (!o.sweep_bound && sweep_options.margin != -1) throw UsageError("--sweep-margin needs --sweep-bound");
   if (o.sweep_bound && scenario.world->name() != "lattice") {
     throw UsageError("--sweep-bound needs the lattice world (it charges the sweeps of its rows)");
   }

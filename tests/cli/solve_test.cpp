@@ -83,6 +83,8 @@ TEST(SolveCommand, SweepBoundPrintsTheBoundAndTheConesCostAndIsRefusedWhereItsRu
   expect_one_line_refusal(run("solve --start 0,3 --sweep-bound --sweep-margin -2", dir),
                           "--sweep-margin must lie in [-1, 10000], got -2");
   expect_one_line_refusal(run("solve --start 0,3", dir), "solve needs --out FILE, --export-pomdp FILE or --sweep-bound");
+  expect_one_line_refusal(run("solve --start 0,3 --sweep-margin 4 --out " + (dir / "l.bin").string(), dir),
+                          "--sweep-margin needs --sweep-bound");
 }
 
 TEST(SolveCommand, ResumesFromItsCheckpointToTheSameSolution) {
