@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -64,12 +65,18 @@ double rule_free(int x, int y) { return static_cast<double>(std::max(std::abs(x)
 constexpr std::size_t kOutcomes = 4;
 constexpr std::size_t kMoves = 6;
 
-// One move's value at a state of a block: (constant + sum in-block p w) / (1 - self).
+// One move's value at a state of a block: (constant + sum in-block p w) / (1 - self),
+// kept as its reciprocal `scale`. The in-block terms are left uninitialised past the count:
+// a block holds six of these per state, and zeroing them cost a quarter of the search.
+struct InBlock {
+  double p;
+  int index;
+};
 struct Choice {
-  double constant = 1.0;
-  double self = 0.0;
-  std::size_t in_block_count = 0;
-  std::array<std::pair<double, int>, kOutcomes> in_block{};  // (probability, index in the block)
+  double constant;
+  double scale;
+  std::size_t in_block_count;
+  std::array<InBlock, kOutcomes> in_block;
 };
 
 class RelaxedSearch {
@@ -151,7 +158,7 @@ class RelaxedSearch {
 
     // The moves of each state, kMoves slots per state (count[i] of them used). Successor
     // blocks are looked up once per run of states that share them.
-    std::vector<Choice> choices(n * kMoves);
+    const auto choices = std::make_unique_for_overwrite<Choice[]>(n * kMoves);
     std::vector<std::uint8_t> count(n, 0);
     std::vector<std::pair<Key, const Block*>> seen(kMoves * kOutcomes, {Key{-1, 0, 0, 0, 0}, nullptr});
     for (int x = lo; x <= hi; ++x) {
@@ -163,7 +170,10 @@ class RelaxedSearch {
         for (int dx : {-1, 0, 1}) {
           const int x2 = x + dx;
           const int y2 = key.y + dy;
-          Choice c;
+          Choice& c = choices[i * kMoves + count[i]];  // kept only if the move can leave x
+          c.constant = 1.0;
+          c.in_block_count = 0;
+          double self = 0.0;
           if (!(x2 == 0 && y2 == 0)) {
             for (std::size_t k = 0; k < kOutcomes; ++k) {
               const double p = probability_[k][index(x2, y2)];
@@ -183,14 +193,17 @@ class RelaxedSearch {
               } else if (x2 < lo || x2 > hi) {
                 c.constant += p * rule_free(x2, y2);
               } else if (x2 == x) {
-                c.self += p;
+                self += p;
               } else {
                 c.in_block[c.in_block_count++] = {p, x2 - lo};
               }
             }
           }
           ++move;
-          if (c.self < 1.0) choices[i * kMoves + count[i]++] = c;
+          if (self < 1.0) {
+            c.scale = 1.0 / (1.0 - self);
+            ++count[i];
+          }
         }
       }
     }
@@ -208,9 +221,9 @@ class RelaxedSearch {
           const Choice& c = choices[i * kMoves + m];
           double sum = c.constant;
           for (std::size_t j = 0; j < c.in_block_count; ++j) {
-            sum += c.in_block[j].first * b.w[static_cast<std::size_t>(c.in_block[j].second)];
+            sum += c.in_block[j].p * b.w[static_cast<std::size_t>(c.in_block[j].index)];
           }
-          best = std::min(best, sum / (1.0 - c.self));
+          best = std::min(best, sum * c.scale);
         }
         moved = std::max(moved, std::abs(best - b.w[i]));
         b.w[i] = best;
