@@ -121,9 +121,13 @@ class RelaxedSearch {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(x_hi_ - x_lo_ + 1) + static_cast<std::size_t>(x - x_lo_);
   }
 
+  // Whether x lies past the crosswind cut of `key`'s block, where a state counts only its
+  // distance to the source.
+  bool past_cut(const Key& key, int x) const { return x < key.V - margin_ || x > key.U + margin_; }
+
   double at(const Key& key, int x) {
     if (x == 0 && key.y == 0) return 0.0;  // found
-    if (x < key.V - margin_ || x > key.U + margin_) return rule_free(x, key.y);
+    if (past_cut(key, x)) return rule_free(x, key.y);
     const Block& b = block(key);
     return b.w[static_cast<std::size_t>(x - b.lo)];
   }
@@ -181,7 +185,7 @@ class RelaxedSearch {
               const Key next = successor(key, x, x2, y2, k);
               if (!(next == key)) {
                 auto& [seen_key, seen_block] = seen[move * kOutcomes + k];
-                if (x2 < next.V - margin_ || x2 > next.U + margin_) {
+                if (past_cut(next, x2)) {
                   c.constant += p * rule_free(x2, y2);
                   continue;
                 }
@@ -190,7 +194,7 @@ class RelaxedSearch {
                   seen_key = next;
                 }
                 c.constant += p * seen_block->w[static_cast<std::size_t>(x2 - seen_block->lo)];
-              } else if (x2 < lo || x2 > hi) {
+              } else if (past_cut(key, x2)) {
                 c.constant += p * rule_free(x2, y2);
               } else if (x2 == x) {
                 self += p;
