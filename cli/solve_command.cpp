@@ -83,11 +83,18 @@ void report_sweep_bound(const eval::Scenario& scenario, solve::SweepRelaxationOp
   solve::PomdpOptions wide;
   wide.crosswind_margin = 2 * eval::lattice_scenario_config(scenario.to_json()).resolved_prior_depth() + 2;
   const solve::OffsetPomdp unclamped = solve::make_offset_pomdp(scenario, wide);
-  const double cone = solve::sweep_policy_graph(unclamped, scenario, "cone").start_value(unclamped);
+  const solve::PolicyGraph graph = solve::sweep_policy_graph(unclamped, scenario, "cone");
+  const double cone = graph.start_value(unclamped);
   std::cout << "lower bound that charges the sweeps (the unclamped lattice, stranding forbidden): " << std::setprecision(6)
             << bound.value << " at the starts (" << bound.blocks << " blocks, " << bound.states << " states, margin "
             << bound.margin << ", " << std::setprecision(3) << seconds << " s); the cone's cost in the same model "
             << std::setprecision(6) << cone << ", x" << std::setprecision(4) << cone / bound.value << " the bound\n";
+  // The fixed-source protocol: the world's source, whatever the searcher's prior beyond its row.
+  const plume::Site start = eval::lattice_scenario_config(scenario.to_json()).start;
+  const double cone_at_source = graph.value_at_source(unclamped, start);
+  std::cout << "with the source fixed at the origin, from " << plume::to_string(start)
+            << ": lower bound " << std::setprecision(6) << bound.at_source << ", the cone's cost " << cone_at_source
+            << ", x" << std::setprecision(4) << cone_at_source / bound.at_source << " the bound\n";
 }
 
 void run_solve(const SolveCommandOptions& o) {
@@ -201,7 +208,8 @@ void add_solve_command(CLI::App& app) {
       ->capture_default_str();
   command->add_flag("--sweep-bound", o->sweep_bound,
                     "Lattice: print the lower bound of a searcher told the source but bound to sweep every row that "
-                    "can still hold it, and the cone's cost in the same model");
+                    "can still hold it, and the cone's cost in the same model: over the first contact's belief, and "
+                    "with the source where the world puts it");
   command->add_option("--sweep-margin", o->sweep_margin,
                       "Sites crosswind beyond the source row's possible ones where the sweep bound's state space is cut "
                       "(past it a state counts only its distance to the source, which keeps the bound); -1: the prior's "

@@ -58,6 +58,13 @@ double PolicyGraph::start_value(const OffsetPomdp& pomdp) const {
   return v;
 }
 
+double PolicyGraph::value_at_source(const OffsetPomdp& pomdp, plume::Site start) const {
+  const std::int32_t truth = pomdp.state_of(plume::Site{} - start);
+  double v = 0.0;
+  for (std::size_t i = 0; i < pomdp.starts().size(); ++i) v += pomdp.starts()[i].weight * vectors(truth, start_nodes[i]);
+  return v;
+}
+
 PolicyGraph sweep_policy_graph(const OffsetPomdp& pomdp, const eval::Scenario& scenario, const std::string& policy_spec) {
   const auto* world = dynamic_cast<const plume::LatticeWorld*>(scenario.world.get());
   if (world == nullptr) throw std::invalid_argument("a sweeping strategy's policy graph needs the lattice world");

@@ -54,6 +54,11 @@ struct PolicyGraph {
   // sum over the POMDP's start beliefs of weight x alpha_{start node} . belief: the
   // strategy's expected cost from the first contact, in the model.
   double start_value(const OffsetPomdp& pomdp) const;
+  // The strategy's expected cost with the source where the world puts it, the origin, and
+  // the first contact at `start` (the scenario's): the start nodes' vectors at that one
+  // offset, weighted by the law of the first contact there (the start beliefs' weights).
+  // The fixed-source protocol's cost, where start_value() averages over the prior.
+  double value_at_source(const OffsetPomdp& pomdp, plume::Site start) const;
 };
 
 // The graph of `policy_spec` (a sweeping strategy: cone or pruned) in a lattice scenario

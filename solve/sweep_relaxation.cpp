@@ -318,6 +318,7 @@ SweepRelaxationBound sweep_relaxation_bound(const eval::Scenario& scenario, cons
     double p;
   };
   std::vector<std::vector<Start>> starts;
+  std::vector<Start> at_source;  // the scenario's source, one state per first contact, p its law
   int U_max = 0;
   int V_min = 0;
   int depth = 1;  // the deepest row a start belief holds, counted from the searcher's
@@ -336,8 +337,12 @@ SweepRelaxationBound sweep_relaxation_bound(const eval::Scenario& scenario, cons
       row.push_back({x, y, px + py, px - py, s.belief.p[i]});
       U_max = std::max(U_max, px + py);
       V_min = std::min(V_min, px - py);
+      if (e == plume::Site{} - config.start) at_source.push_back({x, y, px + py, px - py, s.weight});
     }
     starts.push_back(std::move(row));
+  }
+  if (at_source.size() != pomdp.starts().size()) {
+    throw std::logic_error("a first contact's belief leaves out the scenario's own source");
   }
   const int x_lo = V_min - margin - 2;
   const int x_hi = U_max + margin + 2;
@@ -361,6 +366,7 @@ SweepRelaxationBound sweep_relaxation_bound(const eval::Scenario& scenario, cons
   running = &search;
   SweepRelaxationBound out;
   out.margin = margin;
+  for (const Start& s : at_source) out.at_source += s.p * search.value(s.y, s.U, s.V, s.x);
   for (std::size_t i = 0; i < starts.size(); ++i) {
     double v = 0.0;
     for (const Start& s : starts[i]) {

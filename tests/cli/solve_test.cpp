@@ -77,6 +77,8 @@ TEST(SolveCommand, SweepBoundPrintsTheBoundAndTheConesCostAndIsRefusedWhereItsRu
   ASSERT_EQ(bound.status, 0) << bound.err;
   EXPECT_THAT(bound.out, HasSubstr("lower bound that charges the sweeps (the unclamped lattice, stranding forbidden): 6.03165"));
   EXPECT_THAT(bound.out, HasSubstr("the cone's cost in the same model 7.74613, x1.284 the bound"));
+  EXPECT_THAT(bound.out, HasSubstr("with the source fixed at the origin, from (0,3): lower bound 3.67045, the cone's "
+                                   "cost 4.52376, x1.232 the bound"));
   expect_one_line_refusal(run("solve" + kTiny + " --sweep-bound", dir), "--sweep-bound needs the lattice world");
   expect_one_line_refusal(run("solve --start 0,3 --sweep-bound --stranded-cost 50", dir),
                           "--sweep-bound needs stranding forbidden");

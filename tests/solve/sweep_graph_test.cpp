@@ -85,6 +85,8 @@ TEST(SweepGraph, ConesCostAtTheTrueSourceIsTheExactEvaluatorsMeanUnderTheLattice
       if (p > 0.0) cost += p * g.vectors(truth, dx + 1);
     }
     cost /= hit;
+    // The first contact's law at the true source is the start beliefs' weights.
+    EXPECT_NEAR(g.value_at_source(pomdp, r0), cost, 1e-12 * cost) << plume::to_string(r0);
     const eval::ExactLaw law =
         eval::exact_law(policies::ConePolicy{}, dynamic_cast<const plume::LatticeWorld&>(*scenario.world));
     // The exact evaluator's cut and hit floor bound its mean within [mean_lower, mean_upper]

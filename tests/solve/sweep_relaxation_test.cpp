@@ -141,30 +141,42 @@ class ExplicitRelaxation {
   std::size_t size_ = 0;
 };
 
-// sum_e b(e) W(e) for each start belief of the scenario, by the explicit relaxation: the
-// searcher at -e in the source's frame, the sites the belief holds in rows 0 .. y.
-std::vector<double> explicit_bound(const eval::Scenario& scenario, int margin, std::size_t* largest = nullptr) {
+// The explicit relaxation's start state with the source at offset e from the searcher, after
+// `start`'s first contact: the searcher at -e in the source's frame, the sites the belief
+// holds in rows 0 .. y.
+ExplicitRelaxation::State explicit_start(const OffsetPomdp& pomdp, const OffsetPomdp::StartBelief& start,
+                                         plume::Offset e) {
+  const int px = -e.x - start.contact.dx;
+  const int py = -e.y - 1;
+  ExplicitRelaxation::State s{-e.x, -e.y, px + py, px - py, {}};
+  for (const std::int32_t other : start.belief.state) {
+    const plume::Offset c = pomdp.offset_of(other) - e;
+    if (c.y >= 0 && c.y <= -e.y) s.sites.emplace_back(c.x, c.y);
+  }
+  std::sort(s.sites.begin(), s.sites.end());
+  return s;
+}
+
+struct ExplicitBound {
+  std::vector<double> per_start;  // sum_e b(e) W(e) for each start belief
+  double at_source = 0.0;         // W at the scenario's source, over the first contact's law
+  std::size_t largest = 0;        // the most states one value iteration tracked
+};
+
+ExplicitBound explicit_bound(const eval::Scenario& scenario, int margin) {
   const OffsetPomdp pomdp = make_offset_pomdp(scenario, {});
   const eval::LatticeScenarioConfig config = eval::lattice_scenario_config(scenario.to_json());
-  std::vector<double> out;
+  ExplicitBound out;
   for (const auto& start : pomdp.starts()) {
     const inference::Posterior prior = scenario.belief->prior(plume::Start{plume::Site{}, config.start, start.contact});
     ExplicitRelaxation relaxation(prior.likelihood(), margin);
     double total = 0.0;
     for (std::size_t i = 0; i < start.belief.size(); ++i) {
-      const plume::Offset e = pomdp.offset_of(start.belief.state[i]);
-      const int px = -e.x - start.contact.dx;
-      const int py = -e.y - 1;
-      ExplicitRelaxation::State s{-e.x, -e.y, px + py, px - py, {}};
-      for (const std::int32_t other : start.belief.state) {
-        const plume::Offset c = pomdp.offset_of(other) - e;
-        if (c.y >= 0 && c.y <= -e.y) s.sites.emplace_back(c.x, c.y);
-      }
-      std::sort(s.sites.begin(), s.sites.end());
-      total += start.belief.p[i] * relaxation.value(s);
-      if (largest != nullptr) *largest = std::max(*largest, relaxation.size());
+      total += start.belief.p[i] * relaxation.value(explicit_start(pomdp, start, pomdp.offset_of(start.belief.state[i])));
+      out.largest = std::max(out.largest, relaxation.size());
     }
-    out.push_back(total);
+    out.per_start.push_back(total);
+    out.at_source += start.weight * relaxation.value(explicit_start(pomdp, start, plume::Site{} - config.start));
   }
   return out;
 }
@@ -198,14 +210,15 @@ TEST(SweepRelaxation, CompactStateGivesTheExplicitSetsValueUnderBothLikelihoods)
       SweepRelaxationOptions options;
       options.margin = margin;
       const SweepRelaxationBound compact = sweep_relaxation_bound(scenario, options);
-      std::size_t largest = 0;
-      const std::vector<double> spelled_out = explicit_bound(scenario, margin, &largest);
-      ASSERT_EQ(compact.per_start.size(), spelled_out.size());
-      for (std::size_t i = 0; i < spelled_out.size(); ++i) {
-        EXPECT_NEAR(compact.per_start[i], spelled_out[i], 1e-9 * spelled_out[i])
+      const ExplicitBound spelled_out = explicit_bound(scenario, margin);
+      ASSERT_EQ(compact.per_start.size(), spelled_out.per_start.size());
+      for (std::size_t i = 0; i < spelled_out.per_start.size(); ++i) {
+        EXPECT_NEAR(compact.per_start[i], spelled_out.per_start[i], 1e-9 * spelled_out.per_start[i])
             << law << " (" << x0 << ", " << y0 << "), margin " << margin << ", start " << i;
       }
-      EXPECT_GT(largest, 20u) << "the explicit search must have had sets to track";
+      EXPECT_NEAR(compact.at_source, spelled_out.at_source, 1e-9 * spelled_out.at_source)
+          << law << " (" << x0 << ", " << y0 << "), margin " << margin << ", at the source";
+      EXPECT_GT(spelled_out.largest, 20u) << "the explicit search must have had sets to track";
     }
   }
 }
@@ -227,6 +240,48 @@ TEST(SweepRelaxation, LiesAboveTheDistanceToTheSourceAndBelowTheConesCost) {
     SweepRelaxationOptions no_margin;
     no_margin.margin = 0;
     EXPECT_GE(sweep_relaxation_bound(scenario, no_margin).value, rule_free * (1.0 - 1e-12));
+  }
+}
+
+TEST(SweepRelaxation, AtTheSourceLiesAboveItsDistanceAndBelowTheConesCostThere) {
+  for (const auto& [x0, y0] : {std::pair{0, 3}, std::pair{2, 4}, std::pair{0, 5}}) {
+    const eval::Scenario scenario = lattice(x0, y0);
+    const double bound = sweep_relaxation_bound(scenario).at_source;
+    PomdpOptions wide;
+    wide.crosswind_margin = 2 * 2 * y0 + 2;
+    const OffsetPomdp pomdp = make_offset_pomdp(scenario, wide);
+    const double cone = sweep_policy_graph(pomdp, scenario, "cone").value_at_source(pomdp, {x0, y0});
+    EXPECT_LE(bound, cone * (1.0 + 1e-12)) << "(" << x0 << ", " << y0 << ")";
+    // The searcher that knows the source and is bound by no rule walks straight to it.
+    EXPECT_GT(bound, std::max(std::abs(x0), y0) + 1e-6) << "(" << x0 << ", " << y0 << ")";
+  }
+}
+
+TEST(SweepRelaxation, AtTheSourceDoesNotDependOnThePriorsDepthBeyondTheSourcesRow) {
+  // W reads the rows from the searcher's down to the source's, which every prior at least
+  // as deep holds alike; with the same crosswind cut the blocks it reaches are the same
+  // keys solved the same way, so the values agree to the bit (compared to 1e-12 to leave
+  // room for nothing but rounding).
+  for (const auto& [x0, y0] : {std::pair{0, 3}, std::pair{1, 4}}) {
+    SweepRelaxationOptions options;
+    options.margin = 5;
+    double first = 0.0;
+    for (int depth : {y0, 2 * y0, 3 * y0}) {
+      eval::LatticeScenarioConfig c;
+      c.start = {x0, y0};
+      c.prior_depth = depth;
+      const double v = sweep_relaxation_bound(eval::make_lattice_scenario(c), options).at_source;
+      if (depth == y0) first = v;
+      EXPECT_NEAR(v, first, 1e-12 * first) << "(" << x0 << ", " << y0 << "), depth " << depth;
+    }
+    // While the prior-averaged bound moves with the depth: deeper sources cost more.
+    eval::LatticeScenarioConfig shallow;
+    shallow.start = {x0, y0};
+    shallow.prior_depth = y0;
+    eval::LatticeScenarioConfig deep = shallow;
+    deep.prior_depth = 3 * y0;
+    EXPECT_GT(sweep_relaxation_bound(eval::make_lattice_scenario(deep), options).value,
+              sweep_relaxation_bound(eval::make_lattice_scenario(shallow), options).value);
   }
 }
 
