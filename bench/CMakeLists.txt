@@ -9,5 +9,7 @@ add_executable(olfsearch_bench
   deep_prior_bench.cpp
   isotropic_bench.cpp
   filament_bench.cpp
-  eval_bench.cpp)
-target_link_libraries(olfsearch_bench PRIVATE olfsearch::reproduce benchmark::benchmark benchmark::benchmark_main)
+  eval_bench.cpp
+  solve_bench.cpp)
+target_link_libraries(olfsearch_bench PRIVATE olfsearch::reproduce olfsearch::solve benchmark::benchmark
+                                              benchmark::benchmark_main)
