@@ -2,8 +2,8 @@
 // The sweep lower bound (solve/sweep_relaxation.hpp): the whole bound of a lattice start, its
 // table of values built from nothing in every iteration. Items are the relaxation's states
 // valued, so items per second compare starts of different sizes; the counters give the
-// states and blocks. Arguments: y0 and the prior's depth (0: the default 2 y0; y0: the
-// least that holds the source, what the bound at the world's own source needs).
+// states and blocks. Arguments: y0 and the prior's depth (0: the default 2 y0; y0: deep
+// enough for the bound at the world's own source, which runs with it).
 #include <benchmark/benchmark.h>
 
 #include <cstdint>

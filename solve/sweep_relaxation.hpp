@@ -77,8 +77,8 @@ struct SweepRelaxationBound {
   double value = 0.0;              // sum over the start beliefs of weight x sum_e b(e) W(e)
   std::vector<double> per_start;   // sum_e b(e) W(e) for each start belief, in the POMDP's order
   // W at the scenario's own source (the origin), averaged over the law of the first
-  // contact there: the least mean cost of any never-stranding searcher with the source
-  // where the world puts it. W(e) reads the rows from the searcher's to the source's only,
+  // contact there: a lower bound on the mean cost of every never-stranding searcher with
+  // the source where the world puts it. W(e) reads the rows from the searcher's to the source's only,
   // so this holds for every prior that covers the first contact's cone down to the
   // source's row, whatever its depth beyond (tested): the fixed-source protocol's bound.
   double at_source = 0.0;

@@ -1,6 +1,6 @@
 #!/bin/sh
 # The sweep bound at the world's own source (the second line of `solve --sweep-bound`), the
-# prior's depth set to y0, the least that holds the source (the bound at the source does not
+# prior's depth set to y0, which holds the source (the bound at the source does not
 # depend on it). Usage: run.sh (from the project's root; OLFSEARCH names the binary)
 B=${OLFSEARCH:-build/cli/olfsearch}
 for law in exact gauss; do
