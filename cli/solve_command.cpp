@@ -80,8 +80,9 @@ void report_sweep_bound(const eval::Scenario& scenario, solve::SweepRelaxationOp
   const solve::SweepRelaxationBound bound = solve::sweep_relaxation_bound(scenario, options);
   if (terminal) std::cerr << "\n";
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const eval::LatticeScenarioConfig config = eval::lattice_scenario_config(scenario.to_json());
   solve::PomdpOptions wide;
-  wide.crosswind_margin = 2 * eval::lattice_scenario_config(scenario.to_json()).resolved_prior_depth() + 2;
+  wide.crosswind_margin = 2 * config.resolved_prior_depth() + 2;
   const solve::OffsetPomdp unclamped = solve::make_offset_pomdp(scenario, wide);
   const solve::PolicyGraph graph = solve::sweep_policy_graph(unclamped, scenario, "cone");
   const double cone = graph.start_value(unclamped);
@@ -90,9 +91,8 @@ void report_sweep_bound(const eval::Scenario& scenario, solve::SweepRelaxationOp
             << bound.margin << ", " << std::setprecision(3) << seconds << " s); the cone's cost in the same model "
             << std::setprecision(6) << cone << ", x" << std::setprecision(4) << cone / bound.value << " the bound\n";
   // The fixed-source protocol: the world's source, whatever the searcher's prior beyond its row.
-  const plume::Site start = eval::lattice_scenario_config(scenario.to_json()).start;
-  const double cone_at_source = graph.value_at_source(unclamped, start);
-  std::cout << "with the source fixed at the origin, from " << plume::to_string(start)
+  const double cone_at_source = graph.value_at_source(unclamped, config.start);
+  std::cout << "with the source fixed at the origin, from " << plume::to_string(config.start)
             << ": lower bound " << std::setprecision(6) << bound.at_source << ", the cone's cost " << cone_at_source
             << ", x" << std::setprecision(4) << cone_at_source / bound.at_source << " the bound\n";
 }
