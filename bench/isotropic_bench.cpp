@@ -6,15 +6,20 @@
 // an episode); an episode is timed end to end (first contact, prior, every decision,
 // observation and update), episode index advancing with each iteration so that the figure
 // is a mean over episodes. Items are cells x moves for a decision, episodes for an
-// episode; the counters give the grid size and the mean steps per episode.
+// episode; the counters give the grid size and the mean steps per episode. The look alone
+// (every move's expected entropy, exact) is timed both ways, the row walk and the folded
+// sums (inference/folded_look.hpp), on the same belief.
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "eval/episode.hpp"
 #include "eval/isotropic_scenario.hpp"
+#include "inference/folded_look.hpp"
 #include "inference/isotropic_likelihood.hpp"
+#include "inference/move_evaluation.hpp"
 #include "plume/isotropic_world.hpp"
 #include "policies/infotaxis.hpp"
 #include "policies/space_aware_infotaxis.hpp"
@@ -75,6 +80,28 @@ void decision(benchmark::State& state, double entropy_tolerance = 0.0) {
   state.SetItemsProcessed(state.iterations() * cells * static_cast<std::int64_t>(s.world->moves().size()));
 }
 
+// Every move's look from the searcher's position, folded or by the row walk.
+void look(benchmark::State& state, bool folded) {
+  const Search s = search_of(params_of(state));
+  const inference::BeliefView b = inference::BeliefView::of(s.posterior);
+  std::vector<plume::Site> destinations;
+  for (const plume::Move m : s.world->moves()) destinations.push_back(s.world->apply(s.position, m));
+  std::vector<inference::MoveLook> looks(destinations.size());
+  const auto law = inference::FoldedLaw::of(s.posterior.shared_likelihood());
+  if (law == nullptr) state.SkipWithError("the isotropic law does not fold");
+  inference::FoldedBelief scratch;
+  const inference::FoldedSums sums = folded ? inference::FoldedSums{law.get(), &scratch} : inference::FoldedSums{};
+  for (auto _ : state) {
+    inference::look_at_expected_entropy(b, inference::totals(b), destinations, looks, {}, sums);
+    benchmark::DoNotOptimize(looks.data());
+  }
+  state.counters["grid"] = s.world->grid_size();
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(s.posterior.box().volume()) *
+                          static_cast<std::int64_t>(destinations.size()));
+}
+void BM_IsotropicLookRowWalk(benchmark::State& state) { look(state, false); }
+void BM_IsotropicLookFolded(benchmark::State& state) { look(state, true); }
+
 void BM_IsotropicInfotaxisDecision(benchmark::State& state) { decision<policies::InfotaxisPolicy>(state); }
 // The bounded far field (inference/far_field.hpp): every move's expected entropy within
 // 1e-9 nats of the exact one.
@@ -105,6 +132,8 @@ void settings(benchmark::internal::Benchmark* b) {
   b->Args({10, 0})->Args({20, 0})->Args({30, 0})->Args({10, 101})->Args({10, 201});
 }
 
+BENCHMARK(BM_IsotropicLookRowWalk)->Apply(settings)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_IsotropicLookFolded)->Apply(settings)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_IsotropicInfotaxisDecision)->Apply(settings)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_IsotropicInfotaxisDecisionBounded)->Apply(settings)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_IsotropicSpaceAwareDecision)->Apply(settings)->Unit(benchmark::kMicrosecond);

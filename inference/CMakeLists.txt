@@ -8,6 +8,8 @@ olfsearch_module(inference
     far_field.cpp
     stranding_odds.cpp
     entropy_kernel.cpp
+    folded_kernel.cpp
+    folded_look.cpp
     distance_look.cpp
     windy_likelihood.cpp
     measured_likelihood.cpp
@@ -15,4 +17,4 @@ olfsearch_module(inference
     olfsearch::plume)
 
 # Every variant of the entropy kernel must round alike: no multiply-add fusion there.
-set_source_files_properties(entropy_kernel.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(entropy_kernel.cpp folded_kernel.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "inference/entropy_kernel.hpp"
 
+#include "inference/kernel_lanes.hpp"
+
 #include <algorithm>
 #include <array>
 #include <limits>
@@ -8,18 +10,8 @@
 #include <string>
 #include <utility>
 
-// This file is compiled with -ffp-contract=off (policies/CMakeLists.txt): a variant that
+// This file is compiled with -ffp-contract=off (inference/CMakeLists.txt): a variant that
 // fused a multiply and an add would round differently from one that does not.
-
-#if defined(__GNUC__) && defined(__x86_64__)
-#define OLFSEARCH_KERNELS_X86 1
-#else
-#define OLFSEARCH_KERNELS_X86 0
-#endif
-
-// The four-lane vectors never cross a function boundary (every helper taking one is
-// inlined), so the ABI GCC warns about for them on the baseline target never applies.
-#pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace olfsearch::inference::kernels {
 
@@ -27,37 +19,11 @@ namespace {
 
 // Four independent partial sums per quantity (kLanes; lane l of a run sums its cells l,
 // l + 4, ...): one running sum would make every add wait for the previous one. The lanes
-// are held in vector registers of R doubles each (GCC's vector extension rather than an
-// Eigen packet, because Eigen picks its packet width when the file is compiled and each
-// variant must pick its own): two SSE2 registers per quantity, or one AVX register. The
-// arithmetic lane by lane is the same whatever R. The lanes persist from row to row and
-// are combined once, at the end.
-using Vec2 = double __attribute__((vector_size(2 * sizeof(double))));
-using Vec4 = double __attribute__((vector_size(4 * sizeof(double))));
-template <int R>
-struct VecOf;
-template <>
-struct VecOf<2> {
-  using type = Vec2;
-};
-template <>
-struct VecOf<4> {
-  using type = Vec4;
-};
-template <int R>
-using Vec = typename VecOf<R>::type;
-
-template <int R>
-[[gnu::always_inline]] inline Vec<R> load(const double* p) {
-  Vec<R> v;
-  __builtin_memcpy(&v, p, sizeof v);
-  return v;
-}
-
-template <int R>
-[[gnu::always_inline]] inline void store(double* p, Vec<R> v) {
-  __builtin_memcpy(p, &v, sizeof v);
-}
+// are held in vector registers of R doubles each (inference/kernel_lanes.hpp); they persist
+// from row to row and are combined once, at the end.
+using lanes::load;
+using lanes::store;
+using lanes::Vec;
 
 // D destinations' sums over the same n table columns, from w[d] (weights), h and rows[k]
 // (table entries): each table entry is loaded once for all D. Whole groups of kLanes cells
@@ -207,8 +173,7 @@ void table_by_table_sums(const SharedRow& row, EntropySums* sums) {
   }
 }
 
-// The lanes of one quantity, in a fixed order.
-inline double combine(const double* lane) { return (lane[0] + lane[1]) + (lane[2] + lane[3]); }
+using lanes::combine;
 
 template <int R>
 [[gnu::always_inline]] inline void weight_sums(const WeightRun& run, WeightSums& sums) {
@@ -359,11 +324,6 @@ EntropySumsStore::EntropySumsStore(int destinations, int tables) : quantities_(t
     sums_[d] = {lanes_ + static_cast<std::size_t>(d * quantities_ * kLanes),
                 tail_ + static_cast<std::size_t>(d * quantities_)};
   }
-}
-
-double EntropySumsStore::total(int d, int q) const {
-  const EntropySums& s = sums_[static_cast<std::size_t>(d)];
-  return combine(s.lanes + q * kLanes) + s.tail[q];
 }
 
 std::string_view name(Isa isa) {

@@ -83,7 +83,12 @@ class EntropySumsStore {
   EntropySumsStore& operator=(const EntropySumsStore&) = delete;
   EntropySums* sums() { return sums_; }
   // Destination d's sum of quantity q, its lanes combined in a fixed order, then its tail.
-  double total(int d, int q) const;
+  // (Inline: a look asks for every quantity of every destination.)
+  double total(int d, int q) const {
+    const EntropySums& s = sums_[d];
+    const double* lane = s.lanes + q * kLanes;
+    return ((lane[0] + lane[1]) + (lane[2] + lane[3])) + s.tail[q];
+  }
 
  private:
   static constexpr std::size_t kInlineQuantities =

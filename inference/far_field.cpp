@@ -12,6 +12,21 @@
 
 namespace olfsearch::inference {
 
+Reach reach_of(const Likelihood& likelihood, const Likelihood::Columns* supports) {
+  const OffsetBox& box = likelihood.box();
+  Reach reach;
+  std::size_t n = 0;
+  for (int ez = box.lo.z; ez <= box.hi.z; ++ez) {
+    for (int ey = box.lo.y; ey <= box.hi.y; ++ey, ++n) {
+      const Likelihood::Columns c = supports != nullptr ? supports[n] : likelihood.row_support(ey, ez);
+      if (c.hi < c.lo) continue;
+      reach.y = std::max(reach.y, std::abs(ey));
+      reach.x = std::max({reach.x, std::abs(c.lo + box.lo.x), std::abs(c.hi + box.lo.x)});
+    }
+  }
+  return reach;
+}
+
 double far_field_error_bound(int outcomes, double theta, double skipped_mass) {
   const double k = static_cast<double>(outcomes);
   const double tau = theta + skipped_mass;
@@ -79,6 +94,7 @@ FarField::FarField(std::shared_ptr<const Likelihood> shared, double theta)
       supports_.push_back(s);
     }
   }
+  reach_ = reach_of(likelihood, supports_.data());
 }
 
 double choose_negligible_rows(const BeliefView& b, double mass_budget, std::vector<unsigned char>& skipped,

@@ -30,6 +30,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "inference/likelihood.hpp"
@@ -50,6 +51,18 @@ struct FarFieldBudget {
 };
 FarFieldBudget far_field_budget(int outcomes, double tolerance);
 
+// The largest |e.x| and |e.y| at which a look reads cells around a destination; -1 when it
+// reads none.
+struct Reach {
+  int x = -1;
+  int y = -1;
+};
+
+// The reach of per-row columns of a likelihood's table rows (Likelihood::table_row order):
+// the largest |e.x| of a column they hold and |e.y| of a row holding one. With nullptr,
+// the likelihood's own supports (Likelihood::row_support).
+Reach reach_of(const Likelihood& likelihood, const Likelihood::Columns* supports = nullptr);
+
 // Per table row of a likelihood (Likelihood::table_row order), the columns outside which
 // every offset is in the far field at theta: d(e) <= theta and |h(e) - h_out| <= theta.
 // Narrower than Likelihood::row_support (which is the same at theta = 0).
@@ -61,17 +74,21 @@ class FarField {
   double theta() const { return theta_; }
   // Indexed as the tables' rows: (ez - box.lo.z) * box.rows() + (ey - box.lo.y).
   const Likelihood::Columns* supports() const { return supports_.data(); }
+  Reach reach() const { return reach_; }
 
  private:
   std::shared_ptr<const Likelihood> likelihood_;
   double theta_;
   std::vector<Likelihood::Columns> supports_;
+  Reach reach_;
 };
 
 // What a bounded look leaves out: the far field's columns, and whole posterior rows.
 struct FarFieldCut {
   const Likelihood::Columns* supports = nullptr;  // FarField::supports(); nullptr: the tables' own
   const unsigned char* skipped_rows = nullptr;    // per posterior row, 1 = summed as outside
+  // reach_of(supports) (FarField::reach()), for the folded sums; derived when not given.
+  std::optional<Reach> reach;
 };
 
 // Marks in `skipped` (one entry per posterior row) the rows of least mass whose total

@@ -139,6 +139,11 @@ Likelihood::Likelihood(std::string name, std::vector<plume::Observation> outcome
     }
   }
   even_in_y_ = tables_are_even_in_y();
+  for (int k = 0; k < outcome_count(); ++k) {
+    const double p = probability(k, {0, 0, 0});
+    source_law_.push_back(p);
+    if (p > 0.0) source_entropy_ -= p * std::log(p);
+  }
 }
 
 bool Likelihood::tables_are_even_in_y() const {

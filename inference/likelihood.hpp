@@ -80,6 +80,11 @@ class Likelihood {
   }
   double outside(int k) const { return outside_[static_cast<std::size_t>(k)]; }
   double outside_outcome_entropy() const { return outside_entropy_; }
+  // The outcomes' probabilities at e = 0, and their entropy, -sum_k p_k log p_k summed in
+  // outcome order: what a look at a destination subtracts for the destination's own cell,
+  // kept here so that no look takes their logarithms again.
+  const std::vector<double>& source_law() const { return source_law_; }
+  double source_entropy() const { return source_entropy_; }
 
   // The columns [lo, hi] (0 = box.lo.x) of row (ey, ez) where some outcome's probability
   // differs from its outside value; lo > hi when none does. Beyond them the row is the
@@ -143,6 +148,8 @@ class Likelihood {
   double outside_entropy_ = 0.0;
   std::vector<Columns> supports_;  // per row, z-major as the tables
   std::vector<double> outside_;
+  std::vector<double> source_law_;
+  double source_entropy_ = 0.0;
   bool even_in_y_ = false;
 };
 

@@ -589,28 +589,18 @@ void add_table_rows(const BeliefView& b, std::span<const plume::Site> destinatio
 
 // Destination j's look from its sums: the complement outcome, the cells outside the
 // tables' support and the destination's own cell added, raw sums turned into probabilities.
-// What every destination's finish shares, computed once per look rather than once per
-// destination (the logarithms were a tenth of a decision on the standard isotropic grid).
+// What every destination's finish shares: the scale's logarithm, once per look, and the
+// law of an observation at the destination's own cell, which the likelihood keeps
+// (Likelihood::source_law; the logarithms were a tenth of a decision on the standard
+// isotropic grid).
 struct SharedFinish {
   double log_scale = 0.0;
   double h_dest = 0.0;  // the entropy of the observation at the destination's own cell
-  // The outcomes' probabilities there, up to the fused kernels' alphabet (beyond, asked of
-  // the likelihood).
-  std::array<double, kernels::kMostFusedTables + 1> like_dest{};
-  const inference::Likelihood& lik;
+  const std::vector<double>& like_dest;  // the outcomes' probabilities there
 
-  SharedFinish(const BeliefView& b, const inference::Likelihood& likelihood)
-      : log_scale(std::log(b.scale)), lik(likelihood) {
-    for (int k = 0; k < lik.outcome_count(); ++k) {
-      const double like = lik.probability(k, {0, 0, 0});
-      if (static_cast<std::size_t>(k) < like_dest.size()) like_dest[static_cast<std::size_t>(k)] = like;
-      if (like > 0.0) h_dest -= like * std::log(like);
-    }
-  }
-  double like_at_dest(int k) const {
-    return static_cast<std::size_t>(k) < like_dest.size() ? like_dest[static_cast<std::size_t>(k)]
-                                                           : lik.probability(k, {0, 0, 0});
-  }
+  SharedFinish(const BeliefView& b, const inference::Likelihood& lik)
+      : log_scale(std::log(b.scale)), h_dest(lik.source_entropy()), like_dest(lik.source_law()) {}
+  double like_at_dest(int k) const { return like_dest[static_cast<std::size_t>(k)]; }
 };
 
 void finish_expected_entropy(const BeliefView& b, const BeliefTotals& t, plume::Site dest,
@@ -663,7 +653,7 @@ void finish_expected_entropy(const BeliefView& b, const BeliefTotals& t, plume::
 }  // namespace
 
 void look_at_expected_entropy(const BeliefView& b, const BeliefTotals& t, std::span<const plume::Site> destinations,
-                              std::span<MoveLook> out, const FarFieldCut& cut) {
+                              std::span<MoveLook> out, const FarFieldCut& cut, FoldedSums folded) {
   require_one_look_per_destination("look_at_expected_entropy", destinations.size(), out.size());
   if (destinations.size() > static_cast<std::size_t>(kernels::kMostDestinations)) {
     throw std::invalid_argument("look_at_expected_entropy: " + std::to_string(destinations.size()) +
@@ -674,7 +664,18 @@ void look_at_expected_entropy(const BeliefView& b, const BeliefTotals& t, std::s
   const SummedOutcomes summed(lik.outcome_count(), c);
   // Destination j's sums of w L_k for the summed outcomes in order, of w, and of w H_obs.
   kernels::EntropySumsStore sums(static_cast<int>(destinations.size()), summed.size());
-  add_table_rows(b, destinations, summed, sums, cut);
+  if (folded.law != nullptr && folded.belief != nullptr && FoldedBelief::serves(*folded.law, b, destinations)) {
+    std::array<int, kernels::kMostFusedTables> outcomes{};  // serves(): at most this many summed
+    for (int k = 0; k < summed.size(); ++k) outcomes[static_cast<std::size_t>(k)] = summed[k];
+    const Reach reach = cut.supports == nullptr ? folded.law->reach()
+                        : cut.reach            ? *cut.reach
+                                               : reach_of(lik, cut.supports);
+    folded.belief->add_sums(*folded.law, b, destinations,
+                            std::span<const int>(outcomes.data(), static_cast<std::size_t>(summed.size())), reach,
+                            cut.skipped_rows, sums);
+  } else {
+    add_table_rows(b, destinations, summed, sums, cut);
+  }
   const SharedFinish shared(b, lik);
   for (std::size_t j = 0; j < destinations.size(); ++j) {
     finish_expected_entropy(b, t, destinations[j], sums, static_cast<int>(j), summed, c, shared, out[j]);

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "inference/far_field.hpp"
+#include "inference/folded_look.hpp"
 #include "inference/posterior.hpp"
 #include "plume/site.hpp"
 #include "plume/world.hpp"
@@ -78,8 +79,12 @@ void look_at(const BeliefView& b, const BeliefTotals& t, std::span<const plume::
 // With a cut (inference/far_field.hpp), the cells it names are summed as if they saw the
 // outside law: each expected entropy is then within far_field_error_bound() of the exact
 // one. The default cut leaves nothing out, and the sums are the exact ones.
+//
+// With `folded` (inference/folded_look.hpp) and a belief it serves, the sums fold the four
+// cells that share a table entry: the same sums in another order (equal to rounding,
+// tested), a quarter of the products. Otherwise, and by default, the row walk.
 void look_at_expected_entropy(const BeliefView& b, const BeliefTotals& t, std::span<const plume::Site> destinations,
-                              std::span<MoveLook> out, const FarFieldCut& cut = {});
+                              std::span<MoveLook> out, const FarFieldCut& cut = {}, FoldedSums folded = {});
 
 // The posterior mass a searcher at `destination` can never reach again: what a move there
 // abandons for good (on the lattice, every row downwind of it). World::can_reach is asked

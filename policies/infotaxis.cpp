@@ -79,7 +79,16 @@ inference::FarFieldCut InfotaxisPolicy::far_field_cut(const inference::BeliefVie
     far_field_tolerance_ = s.entropy_tolerance;
   }
   inference::choose_negligible_rows(b, budget_.row_mass, skipped_rows_, row_order_);
-  return {far_field_->supports(), skipped_rows_.data()};
+  return {far_field_->supports(), skipped_rows_.data(), far_field_->reach()};
+}
+
+inference::FoldedSums InfotaxisPolicy::folded_sums(const inference::BeliefView& b) {
+  const std::shared_ptr<const inference::Likelihood>& lik = b.shape->shared_likelihood();
+  if (folded_for_ != lik) {
+    folded_law_ = inference::FoldedLaw::of(lik);
+    folded_for_ = lik;
+  }
+  return {folded_law_.get(), &folded_belief_};
 }
 
 void InfotaxisPolicy::reset(const EpisodeStart& start) {
@@ -149,7 +158,7 @@ double InfotaxisPolicy::best_value(const inference::BeliefView& b, plume::Site f
   const inference::FarFieldCut cut = root ? far_field_cut(b, s) : inference::FarFieldCut{};
   inference::look_at_expected_entropy(b, t, destinations,
                                       std::span<inference::MoveLook>(looks_.data() + level * moves.size(), kept.size()),
-                                      cut);
+                                      cut, folded_sums(b));
 
   for (std::size_t move = 0; move < kept.size(); ++move) {
     const plume::Move m = kept[move];
@@ -157,7 +166,13 @@ double InfotaxisPolicy::best_value(const inference::BeliefView& b, plume::Site f
     // Re-read after every deeper level: growing looks_ there moves it.
     inference::MoveLook& look = looks_[level * moves.size() + move];
 
-    Scored x{.move = m, .destination = dest, .expected_entropy = look.expected_entropy};
+    // Written in place: a Scored built on the stack and then copied in stalled the copy's
+    // wide loads on the narrow stores just made (a tenth of a decision on the standard
+    // isotropic grid).
+    Scored& x = out.emplace_back();
+    x.move = m;
+    x.destination = dest;
+    x.expected_entropy = look.expected_entropy;
     double cost = look.expected_entropy;
     if (strands) {
       x.stranded = inference::stranded_mass(b, *world_, dest);
@@ -234,7 +249,6 @@ double InfotaxisPolicy::best_value(const inference::BeliefView& b, plume::Site f
       value = (1.0 - s.discount) * cost + s.discount * rest;
     }
     x.value = value;
-    out.push_back(x);
   }
 
   // The best allowed move; when the cap rules every move out, the one stranding least.

@@ -177,6 +177,13 @@ class InfotaxisPolicy final : public Policy {
   inference::FarFieldBudget budget_;
   std::vector<unsigned char> skipped_rows_;
   std::vector<std::size_t> row_order_;
+  // The folded sums (inference/folded_look.hpp), for a law even in x and y: the quadrant
+  // of the likelihood last seen (immutable, shared by clones; null when it has none) and
+  // this clone's copy of the belief.
+  inference::FoldedSums folded_sums(const inference::BeliefView& b);
+  std::shared_ptr<const inference::Likelihood> folded_for_;
+  std::shared_ptr<const inference::FoldedLaw> folded_law_;
+  inference::FoldedBelief folded_belief_;
   std::vector<inference::MoveLook> looks_;
   std::vector<Scored> scores_;
   std::size_t chosen_ = 0;

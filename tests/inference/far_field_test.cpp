@@ -16,6 +16,7 @@
 #include "inference/lattice_likelihood.hpp"
 #include "inference/move_evaluation.hpp"
 #include "inference/posterior.hpp"
+#include "tests/inference/isotropic_search.hpp"
 #include "plume/isotropic_world.hpp"
 #include "plume/lattice_world.hpp"
 #include "plume/random.hpp"
@@ -27,35 +28,8 @@ namespace {
 using plume::Observation;
 using plume::Site;
 
-// An isotropic 2-D search (L = 1, I = 2) on an N x N grid: the prior of a first contact,
-// then `steps` random moves with observations drawn from the world.
-struct Search {
-  std::shared_ptr<const plume::World> world;
-  Posterior posterior;
-  Site position;
-};
-
-Search isotropic_search(int grid, std::uint64_t seed, int steps) {
-  plume::IsotropicParams p;
-  p.dims = 2;
-  p.lambda = 1.0;
-  p.intensity = 2.0;
-  p.grid_size = grid;
-  auto world = std::make_shared<const plume::IsotropicWorld>(p);
-  auto likelihood = make_isotropic_likelihood(world->params());
-  plume::Rng rng(seed);
-  const plume::Start start = world->first_contact(rng);
-  Posterior posterior = isotropic_prior(likelihood, world->params(), start.searcher, start.contact);
-  Site r = start.searcher;
-  const auto moves = world->moves();
-  for (int i = 0; i < steps; ++i) {
-    const Site next = world->apply(r, moves[static_cast<std::size_t>(rng.uniform() * moves.size()) % moves.size()]);
-    if (next == start.source) break;
-    r = next;
-    posterior.update(r, world->observe(start.source, r, rng));
-  }
-  return {world, std::move(posterior), r};
-}
+using testing::isotropic_search;
+using testing::Search;
 
 // A lattice search `depth` rows deep from (0, depth / 2 + 1), then `steps` moves upwind or
 // across (random) with observations drawn from a source drawn from the prior's rows.
@@ -111,7 +85,7 @@ Compared compare(const Search& s, double tolerance) {
   Compared c;
   std::vector<std::size_t> order;
   c.skipped_mass = choose_negligible_rows(b, budget.row_mass, skipped, order);
-  look_at_expected_entropy(b, t, dest, bounded, {far.supports(), skipped.data()});
+  look_at_expected_entropy(b, t, dest, bounded, {far.supports(), skipped.data(), far.reach()});
   c.bound = far_field_error_bound(outcomes, budget.theta, c.skipped_mass);
   for (std::size_t j = 0; j < dest.size(); ++j) {
     c.exact.push_back(exact[j].expected_entropy);
