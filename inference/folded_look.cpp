@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdlib>
 #include <utility>
 
 #include "inference/folded_kernel.hpp"
@@ -156,12 +155,8 @@ void FoldedBelief::add_sums(const FoldedLaw& law, const BeliefView& b, std::span
   }
   // The table columns and rows read: out to the reach, or to the box's farthest cell from
   // a destination if nearer; columns rounded up to whole vectors.
-  int far_x = 0;
-  int far_y = 0;
-  for (const plume::Site d : destinations) {
-    far_x = std::max({far_x, d.x - box.lo.x, box.hi.x - d.x});
-    far_y = std::max({far_y, d.y - box.lo.y, box.hi.y - d.y});
-  }
+  const int far_x = std::max({0, x_max, box.width() - 1 - x_min});
+  const int far_y = std::max({0, y_max, box.rows() - 1 - y_min});
   const std::ptrdiff_t columns = round_up_to_lanes(std::min(far_x, reach.x) + 1);
   const int rows = std::min(far_y, reach.y) + 1;
   // The window: every cell some destination reads.
