@@ -30,13 +30,14 @@ plume::Start PriorSourceWorld::first_contact(plume::Rng& rng) const {
 }
 
 plume::Site draw_site(const inference::Posterior& posterior, plume::Rng& rng) {
-  const auto& weights = posterior.weights();
+  const double* weights = posterior.weights();
+  const std::ptrdiff_t stride = posterior.row_stride();
   const auto& segments = posterior.segments();
   const inference::SiteBox& box = posterior.box();
   double raw_total = 0.0;
   for (std::size_t r = 0; r < segments.size(); ++r) {
     const auto seg = segments[r];
-    for (int i = seg.lo; i <= seg.hi; ++i) raw_total += weights[static_cast<Eigen::Index>(r) * box.width() + i];
+    for (int i = seg.lo; i <= seg.hi; ++i) raw_total += weights[static_cast<std::ptrdiff_t>(r) * stride + i];
   }
   if (!(raw_total > 0.0)) throw std::domain_error("cannot draw a site from a posterior without mass");
   const double target = rng.uniform() * raw_total;

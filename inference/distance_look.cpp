@@ -37,7 +37,7 @@ void mean_distance_after(const BeliefView& b, plume::Site dest, const MoveLook& 
     const int ey = y - dest.y;
     const int ez = z - dest.z;
     const int across = std::abs(ey) + std::abs(ez);
-    const double* w = b.weights + r * width;
+    const double* w = b.weights + r * static_cast<std::size_t>(b.stride);
     const auto distance = [&](int i) { return static_cast<double>(std::abs(box.lo.x + i - dest.x) + across); };
     const bool row_in_table = ey >= tbox.lo.y && ey <= tbox.hi.y && ez >= tbox.lo.z && ez <= tbox.hi.z;
     // Columns i whose e.x = box.lo.x + i - dest.x lies inside the table's x range.

@@ -59,6 +59,14 @@ constexpr std::ptrdiff_t round_up_to_lanes(std::ptrdiff_t n) {
 
 }  // namespace
 
+int folded_row_margin(const Likelihood& likelihood, const SiteBox& box) {
+  if (box.layers() != 1) return 0;
+  const OffsetBox& reach = likelihood.box();
+  const int columns = std::min(box.width(), std::max(-reach.lo.x, reach.hi.x)) + 1;
+  constexpr int m = Posterior::kMarginMultiple;
+  return (columns + m - 1) / m * m;
+}
+
 std::shared_ptr<const FoldedLaw> FoldedLaw::of(std::shared_ptr<const Likelihood> likelihood) {
   if (!likelihood || !planar_and_centred(*likelihood) || !even_in_x_and_y(*likelihood)) return nullptr;
   return std::make_shared<const FoldedLaw>(std::move(likelihood));
@@ -99,15 +107,18 @@ bool FoldedBelief::serves(const FoldedLaw& law, const BeliefView& b, std::span<c
   });
 }
 
-bool FoldedBelief::reads_in_place(const BeliefView& b, int wx0, int wx1, int wy0, int wy1, int x_min, int x_max,
+bool FoldedBelief::reads_in_place(const BeliefView& b, int wy0, int wy1, int x_min, int x_max,
                                   std::ptrdiff_t columns, const unsigned char* skipped_rows) {
   const auto reach_x = static_cast<int>(columns - 1);
-  if (x_min - reach_x != wx0 || x_max + reach_x != wx1) return false;  // some read leaves the box
+  const int lo = x_min - reach_x;  // the columns some destination reads
+  const int hi = x_max + reach_x;
+  if (b.zero_outside_segments) return lo >= -b.margin && hi <= b.shape->box().width() - 1 + b.margin;
+  if (lo < 0 || hi > b.shape->box().width() - 1) return false;  // some read leaves the box
   for (int y = wy0; y <= wy1; ++y) {
     const auto r = static_cast<std::size_t>(y);  // one layer: the row index is y
     if (skipped_rows != nullptr && skipped_rows[r] != 0) continue;
     const Posterior::Segment seg = (*b.segments)[r];
-    if (seg.lo > wx0 || seg.hi < wx1) return false;
+    if (seg.lo > lo || seg.hi < hi) return false;
   }
   return true;
 }
@@ -116,7 +127,6 @@ std::ptrdiff_t FoldedBelief::copy_window(const BeliefView& b, int wx0, int wx1, 
                                          std::ptrdiff_t columns, const unsigned char* skipped_rows) {
   // The margins are zeroed only when the layout changes; each copy writes every cell of the
   // window's rows.
-  const SiteBox& box = b.shape->box();
   const std::ptrdiff_t width = wx1 - wx0 + 1;
   const std::ptrdiff_t stride = width + 2 * columns;
   const int window_rows = wy1 - wy0 + 1;
@@ -126,13 +136,12 @@ std::ptrdiff_t FoldedBelief::copy_window(const BeliefView& b, int wx0, int wx1, 
     columns_ = columns;
     window_rows_ = window_rows;
   }
-  const auto box_width = static_cast<std::size_t>(box.width());
   for (int y = wy0; y <= wy1; ++y) {
     const auto r = static_cast<std::size_t>(y);
     if (skipped_rows != nullptr && skipped_rows[r] != 0) continue;
     const Posterior::Segment seg = (*b.segments)[r];
     double* cell_x0 = cells_.data() + static_cast<std::ptrdiff_t>(y - wy0) * stride + columns;
-    copy_row(b.weights + r * box_width, wx0, std::max(seg.lo, wx0), std::min(seg.hi, wx1), wx1, cell_x0);
+    copy_row(b.weights + static_cast<std::ptrdiff_t>(r) * b.stride, wx0, std::max(seg.lo, wx0), std::min(seg.hi, wx1), wx1, cell_x0);
   }
   return stride;
 }
@@ -173,8 +182,9 @@ void FoldedBelief::add_sums(const FoldedLaw& law, const BeliefView& b, std::span
   const int y_first = y_min - (rows - 1);
   const int y_last = y_max + (rows - 1);
   const std::ptrdiff_t box_width = box.width();
-  const bool in_place = reads_in_place(b, wx0, wx1, wy0, wy1, x_min, x_max, columns, skipped_rows);
-  const std::ptrdiff_t stride = in_place ? box_width : copy_window(b, wx0, wx1, wy0, wy1, columns, skipped_rows);
+  const bool in_place = reads_in_place(b, wy0, wy1, x_min, x_max, columns, skipped_rows);
+  copied_ = !in_place;
+  const std::ptrdiff_t stride = in_place ? b.stride : copy_window(b, wx0, wx1, wy0, wy1, columns, skipped_rows);
   const std::size_t zero_size = static_cast<std::size_t>(box_width + 2 * columns + 2);
   if (zero_row_.size() < zero_size) zero_row_.assign(zero_size, 0.0);
   const double* zero_row = zero_row_.data() + columns + 1;  // column 0 of a row of zeros
@@ -186,7 +196,7 @@ void FoldedBelief::add_sums(const FoldedLaw& law, const BeliefView& b, std::span
     if (!read) {
       p = zero_row;
     } else if (in_place) {
-      p = b.weights + static_cast<std::ptrdiff_t>(y) * box_width;
+      p = b.weights + static_cast<std::ptrdiff_t>(y) * b.stride;
     } else {
       p = cells_.data() + static_cast<std::ptrdiff_t>(y - wy0) * stride + (columns - wx0);
     }

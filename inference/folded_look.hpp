@@ -6,9 +6,10 @@
 // entry, so the look folds their weights into one and reads a quarter of the table: the
 // quadrant e.x, e.y >= 0 (FoldedLaw). Each table row is one run of whole vectors per
 // destination (inference/folded_kernel.hpp), read from the belief itself where every run
-// lies inside the box and in live rows, and otherwise from a copy of the window of cells
-// the destinations read, with zero margins (FoldedBelief). Each destination reads the same
-// cells either way, so the sums are the same.
+// lies in its storage (inside the box and in live rows, or in the zero margins a posterior
+// keeps around its rows: folded_row_margin), and otherwise from a copy of the window of
+// cells the destinations read, with zero margins (FoldedBelief). Each destination reads the
+// same cells either way, so the sums are the same.
 //
 // What it reads: around each destination every cell within `reach` (|e.x| <= reach.x,
 // |e.y| <= reach.y), where the law differs from its outside value (the exact look) or from
@@ -25,6 +26,7 @@
 #include "inference/entropy_kernel.hpp"
 #include "inference/far_field.hpp"
 #include "inference/likelihood.hpp"
+#include "inference/posterior.hpp"
 #include "plume/site.hpp"
 
 namespace olfsearch::inference {
@@ -76,13 +78,18 @@ class FoldedBelief {
   void add_sums(const FoldedLaw& law, const BeliefView& b, std::span<const plume::Site> destinations,
                 std::span<const int> summed, Reach reach, const unsigned char* skipped_rows,
                 kernels::EntropySumsStore& sums);
+  // Whether the last add_sums read a copy of the window rather than the belief itself
+  // (for tests and benchmarks: the sums are the same either way).
+  bool copied() const { return copied_; }
 
  private:
-  // Whether every read of the window's columns [wx0, wx1] lies inside the box and inside
-  // the live segment of every window row that is not skipped: the kernel may then read the
-  // belief itself.
-  static bool reads_in_place(const BeliefView& b, int wx0, int wx1, int wy0, int wy1, int x_min, int x_max,
-                             std::ptrdiff_t columns, const unsigned char* skipped_rows);
+  // Whether every column read, x_min - (columns - 1) .. x_max + columns - 1, is a cell of
+  // the belief's storage that holds its weight or a zero: within the belief's zero margins
+  // when every weight outside its segments is 0, otherwise inside the box and the live
+  // segment of every window row [wy0, wy1] that is not skipped. The kernel may then read
+  // the belief itself.
+  static bool reads_in_place(const BeliefView& b, int wy0, int wy1, int x_min, int x_max, std::ptrdiff_t columns,
+                             const unsigned char* skipped_rows);
   // Copies the window's rows that are not skipped into cells_, with `columns` zeros either
   // side; returns the copy's row stride.
   std::ptrdiff_t copy_window(const BeliefView& b, int wx0, int wx1, int wy0, int wy1, std::ptrdiff_t columns,
@@ -95,7 +102,14 @@ class FoldedBelief {
   std::ptrdiff_t stride_ = 0;
   std::ptrdiff_t columns_ = 0;
   int window_rows_ = 0;
+  bool copied_ = false;
 };
+
+// The zero margin (Posterior's row_margin) with which a belief of this likelihood on this
+// box is read in place by every folded look, however far its law reaches: the reach across
+// the box in whole vectors, plus the one cell a destination may lie outside it. 0 for a
+// box of more than one layer, which the folded look does not serve.
+int folded_row_margin(const Likelihood& likelihood, const SiteBox& box);
 
 // What a look needs to take the folded sums: the law and the scratch. Either null: the row
 // walk.

@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "inference/folded_look.hpp"
+
 namespace olfsearch::inference {
 
 namespace {
@@ -88,7 +90,9 @@ Posterior isotropic_prior(std::shared_ptr<const Likelihood> likelihood,
                                 " lies outside the isotropic grid");
   }
   likelihood->outcome_index(contact);  // throws for an outcome the model cannot produce
-  Posterior prior(std::move(likelihood), box);
+  // Rows with zero margins: the folded look then reads the posterior itself, no copy.
+  const int margin = folded_row_margin(*likelihood, box);
+  Posterior prior(std::move(likelihood), box, margin);
   prior.update(searcher, contact);
   return prior;
 }

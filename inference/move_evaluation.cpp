@@ -166,7 +166,7 @@ struct TableRun {
 };
 
 inline TableRun table_run(const inference::Likelihood& lik, inference::Posterior::Segment seg, std::size_t r,
-                          std::size_t width, RowGeometry row, plume::Site dest, int to_cell,
+                          std::size_t stride, RowGeometry row, plume::Site dest, int to_cell,
                           const inference::Likelihood::Columns* supports = nullptr) {
   const int ey = row.y - dest.y;
   const int ez = row.z - dest.z;
@@ -181,7 +181,7 @@ inline TableRun table_run(const inference::Likelihood& lik, inference::Posterior
   const int i_lo = std::max(seg.lo, support.lo + to_cell);
   const int i_hi = std::min(seg.hi, support.hi + to_cell);
   if (i_hi < i_lo) return {};
-  return {r * width + static_cast<std::size_t>(i_lo), table_row.offset + static_cast<std::size_t>(i_lo - to_cell),
+  return {r * stride + static_cast<std::size_t>(i_lo), table_row.offset + static_cast<std::size_t>(i_lo - to_cell),
           static_cast<Eigen::Index>(i_hi - i_lo + 1)};
 }
 
@@ -194,12 +194,12 @@ template <class Visit>
 void for_each_table_run(const BeliefView& b, plume::Site dest, Visit&& visit) {
   const auto& box = b.shape->box();
   const auto& lik = b.shape->likelihood();
-  const auto width = static_cast<std::size_t>(box.width());
+  const auto stride = static_cast<std::size_t>(b.stride);
   const int to_cell = to_cell_of(b, dest);
   for (std::size_t r = 0; r < b.segments->size(); ++r) {
     const auto seg = (*b.segments)[r];
     if (seg.hi < seg.lo) continue;
-    const TableRun run = table_run(lik, seg, r, width, row_site(box, r), dest, to_cell);
+    const TableRun run = table_run(lik, seg, r, stride, row_site(box, r), dest, to_cell);
     if (run.n > 0) visit(run);
   }
 }
@@ -217,7 +217,7 @@ DestinationCell destination_cell(const BeliefView& b, plume::Site dest) {
   const int i = dest.x - box.lo.x;
   const auto seg = (*b.segments)[r];
   if (i < seg.lo || i > seg.hi) return {};
-  const std::size_t cell = r * static_cast<std::size_t>(box.width()) + static_cast<std::size_t>(i);
+  const std::size_t cell = r * static_cast<std::size_t>(b.stride) + static_cast<std::size_t>(i);
   return {b.weights[cell], cell};
 }
 
@@ -231,9 +231,19 @@ void require_one_look_per_destination(const char* who, std::size_t destinations,
 }  // namespace
 
 BeliefView BeliefView::of(const inference::Posterior& p) {
-  const double* log_weights = p.log_weights().data();  // starts the tracking of row_w_log_w
-  return {&p, p.weights().data(), log_weights, &p.segments(), p.scale(), p.row_sums().data(),
-          p.row_w_log_w().data()};
+  const double* log_weights = p.log_weights();  // starts the tracking of row_w_log_w
+  BeliefView b;
+  b.shape = &p;
+  b.weights = p.weights();
+  b.log_weights = log_weights;
+  b.segments = &p.segments();
+  b.scale = p.scale();
+  b.row_sums = p.row_sums().data();
+  b.row_w_log_w = p.row_w_log_w().data();
+  b.stride = p.row_stride();
+  b.margin = p.row_margin();
+  b.zero_outside_segments = true;
+  return b;
 }
 
 BeliefTotals totals(const BeliefView& b) {
@@ -247,12 +257,12 @@ BeliefTotals totals(const BeliefView& b) {
     }
     return t;
   }
-  const auto width = static_cast<std::size_t>(b.shape->box().width());
+  const auto stride = static_cast<std::size_t>(b.stride);
   kernels::WeightSums sums;
   for (std::size_t r = 0; r < segments.size(); ++r) {
     const auto seg = segments[r];
     if (seg.hi < seg.lo) continue;
-    const auto offset = r * width + static_cast<std::size_t>(seg.lo);
+    const auto offset = r * stride + static_cast<std::size_t>(seg.lo);
     kernels::add_weight_sums({b.weights + offset, b.log_weights + offset, seg.hi - seg.lo + 1}, sums);
   }
   return {sums.w, sums.w_log_w};
@@ -386,6 +396,7 @@ class TableRowWalk {
         lik_(b.shape->likelihood()),
         box_(b.shape->box()),
         width_(static_cast<std::size_t>(box_.width())),
+        stride_(static_cast<std::size_t>(b.stride)),
         rows_(static_cast<std::size_t>(box_.rows())),
         destinations_(destinations),
         sums_(sums),
@@ -457,7 +468,7 @@ class TableRowWalk {
     const int i_lo = std::max(seg.lo, t.columns.lo + to_cell);
     const int i_hi = std::min(seg.hi, t.columns.hi + to_cell);
     if (i_hi < i_lo) return {0, 0, 0};  // also an empty row (seg.hi < seg.lo) or no columns
-    return {r * width_ + static_cast<std::size_t>(i_lo), static_cast<std::ptrdiff_t>(i_lo - to_cell),
+    return {r * stride_ + static_cast<std::size_t>(i_lo), static_cast<std::ptrdiff_t>(i_lo - to_cell),
             static_cast<std::ptrdiff_t>(i_hi - i_lo + 1)};
   }
 
@@ -560,6 +571,7 @@ class TableRowWalk {
   const inference::Likelihood& lik_;
   const inference::SiteBox& box_;
   std::size_t width_;
+  std::size_t stride_;
   std::size_t rows_;
   std::span<const plume::Site> destinations_;
   kernels::EntropySumsStore& sums_;
@@ -688,7 +700,7 @@ void look_at(const BeliefView& b, const BeliefTotals& t, plume::Site dest, MoveL
 
 double stranded_mass(const BeliefView& b, const plume::World& world, plume::Site destination) {
   const auto& box = b.shape->box();
-  const auto width = static_cast<std::size_t>(box.width());
+  const auto stride = static_cast<std::size_t>(b.stride);
   double stranded = 0.0;
   const auto& segments = *b.segments;
   for (std::size_t r = 0; r < segments.size(); ++r) {
@@ -701,7 +713,7 @@ double stranded_mass(const BeliefView& b, const plume::World& world, plume::Site
       continue;
     }
     const auto n = static_cast<Eigen::Index>(seg.hi - seg.lo + 1);
-    stranded += ConstSegment(b.weights + r * width + static_cast<std::size_t>(seg.lo), n).sum();
+    stranded += ConstSegment(b.weights + r * stride + static_cast<std::size_t>(seg.lo), n).sum();
   }
   return stranded * b.scale;
 }
@@ -730,7 +742,7 @@ StepSums cell_steps(const double* row, int from, int to, int centre, plume::Worl
 
 DistanceLook expected_steps(const BeliefView& b, const plume::World& world, plume::Site destination) {
   const auto& box = b.shape->box();
-  const auto width = static_cast<std::size_t>(box.width());
+  const auto stride = static_cast<std::size_t>(b.stride);
   const int centre = destination.x - box.lo.x;
   double mass = 0.0;
   double steps = 0.0;
@@ -742,7 +754,7 @@ DistanceLook expected_steps(const BeliefView& b, const plume::World& world, plum
     // Reachability is asked per row, as in stranded_mass().
     if (!world.can_reach({box.lo.x + seg.lo, row.y, row.z}, destination)) continue;
     const plume::World::RowSteps along = world.min_steps_along_row(destination, row.y, row.z);
-    const double* w = b.weights + r * width;
+    const double* w = b.weights + r * stride;
     // Where |dx| + a <= b the steps are b whatever the cell (on the lattice: every source
     // inside the destination's upwind cone), so with the row's sum known only the cells
     // beyond that plateau are read.

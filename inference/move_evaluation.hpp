@@ -31,10 +31,18 @@ namespace olfsearch::inference {
 // (the posterior after a hypothetical outcome) in scratch storage.
 struct BeliefView {
   const inference::Posterior* shape = nullptr;  // box, segments, likelihood
+  // Column i of row r at weights[r * stride + i] (and log_weights likewise), 0 <= i < width.
   const double* weights = nullptr;
   const double* log_weights = nullptr;  // log w where w > 0; anything finite where w = 0
   const std::vector<inference::Posterior::Segment>* segments = nullptr;
   double scale = 1.0;
+  std::ptrdiff_t stride = 0;
+  // Zero weights readable on either side of every row: columns -margin .. -1 and width ..
+  // width + margin - 1.
+  int margin = 0;
+  // Every weight outside a row's segment is 0: a posterior's are; a lookahead's
+  // hypothetical belief holds stale cells there.
+  bool zero_outside_segments = false;
   // Per row, sum w and sum w log w (Posterior::row_sums, row_w_log_w), when the belief
   // keeps them: the totals, the stranded mass and the distances then come from them row by
   // row instead of from the cells. nullptr (a hypothetical posterior of a lookahead): the

@@ -135,8 +135,7 @@ void prefetch_row(const Posterior& post, std::size_t r, plume::Site searcher, in
   const RowPlan p =
       plan_row(box, post.likelihood().box(), searcher, box.lo.y + static_cast<int>(r % rows),
                box.lo.z + static_cast<int>(r / rows));
-  prefetch_start(post.weights().data() + static_cast<Eigen::Index>(r) * box.width() + seg.lo,
-                 seg.hi - seg.lo + 1);
+  prefetch_start(post.weights() + static_cast<Eigen::Index>(r) * post.row_stride() + seg.lo, seg.hi - seg.lo + 1);
   const int a = std::max(seg.lo, p.table_lo);
   const int b = std::min(seg.hi, p.table_hi);
   if (!p.has_table || a > b) return;
@@ -153,15 +152,22 @@ std::string describe(const SiteBox& box) {
 
 }  // namespace
 
-Posterior::Posterior(std::shared_ptr<const Likelihood> likelihood, SiteBox box)
+Posterior::Posterior(std::shared_ptr<const Likelihood> likelihood, SiteBox box, int row_margin)
     : likelihood_(std::move(likelihood)), box_(box) {
   if (!likelihood_) throw std::invalid_argument("a posterior needs a likelihood, got none");
   if (box_.hi.x < box_.lo.x || box_.hi.y < box_.lo.y || box_.hi.z < box_.lo.z) {
     throw std::invalid_argument("the posterior's box " + describe(box_) + " is empty");
   }
+  if (row_margin < 0 || row_margin % kMarginMultiple != 0) {
+    throw std::invalid_argument("a posterior's row margin must be a non-negative multiple of " +
+                                std::to_string(kMarginMultiple) + ", got " + std::to_string(row_margin));
+  }
+  margin_ = row_margin;
+  stride_ = box_.width() + 2 * static_cast<Eigen::Index>(margin_);
   const std::size_t rows =
       static_cast<std::size_t>(box_.rows()) * static_cast<std::size_t>(box_.layers());
-  weights_ = Eigen::ArrayXd::Ones(static_cast<Eigen::Index>(box_.volume()));
+  weights_ = Eigen::ArrayXd::Zero(static_cast<Eigen::Index>(rows) * stride_);
+  for (std::size_t r = 0; r < rows; ++r) Run(weights_.data() + row_offset(r), box_.width()).setOnes();
   segments_.assign(rows, Segment{0, box_.width() - 1});
   row_sums_.assign(rows, static_cast<double>(box_.width()));
   columns_ = Eigen::ArrayXd::LinSpaced(box_.width(), box_.lo.x, box_.hi.x);
@@ -179,7 +185,7 @@ std::size_t Posterior::row_index(int y, int z) const {
 
 void Posterior::trim_row(std::size_t r) {
   Segment& seg = segments_[r];
-  const double* w = weights_.data() + static_cast<Eigen::Index>(r) * box_.width();
+  const double* w = weights_.data() + row_offset(r);
   while (seg.lo <= seg.hi && w[seg.lo] == 0.0) ++seg.lo;
   while (seg.hi >= seg.lo && w[seg.hi] == 0.0) --seg.hi;
   if (seg.hi < seg.lo) {
@@ -191,7 +197,7 @@ void Posterior::trim_row(std::size_t r) {
 
 void Posterior::refresh_row(std::size_t r) {
   Segment& seg = segments_[r];
-  const double* w = weights_.data() + static_cast<Eigen::Index>(r) * box_.width();
+  const double* w = weights_.data() + row_offset(r);
   while (seg.lo <= seg.hi && w[seg.lo] == 0.0) ++seg.lo;
   while (seg.hi >= seg.lo && w[seg.hi] == 0.0) --seg.hi;
   if (seg.hi < seg.lo) {
@@ -210,26 +216,26 @@ void Posterior::refresh_row_w_log_w(std::size_t r) const {
     row_w_log_w_[r] = 0.0;
     return;
   }
-  const Eigen::Index at = static_cast<Eigen::Index>(r) * box_.width() + seg.lo;
+  const Eigen::Index at = row_offset(r) + seg.lo;
   const Eigen::Index n = seg.hi - seg.lo + 1;
   row_w_log_w_[r] = (ConstRun(weights_.data() + at, n) * ConstRun(log_weights_.data() + at, n)).sum();
 }
 
-const Eigen::ArrayXd& Posterior::log_weights() const {
+const double* Posterior::log_weights() const {
   if (!log_tracked_) {
     log_weights_ = Eigen::ArrayXd::Zero(weights_.size());
     row_w_log_w_.assign(segments_.size(), 0.0);
     compute_log_weights();
     log_tracked_ = true;
   }
-  return log_weights_;
+  return log_weights_.data() + margin_;
 }
 
 void Posterior::compute_log_weights() const {
   for (std::size_t r = 0; r < segments_.size(); ++r) {
     const Segment seg = segments_[r];
     if (seg.hi < seg.lo) continue;
-    const Eigen::Index at = static_cast<Eigen::Index>(r) * box_.width() + seg.lo;
+    const Eigen::Index at = row_offset(r) + seg.lo;
     const ConstRun w(weights_.data() + at, seg.hi - seg.lo + 1);
     Run(log_weights_.data() + at, w.size()) = (w > 0.0).select(w.log(), 0.0);
     refresh_row_w_log_w(r);
@@ -242,7 +248,7 @@ void Posterior::refresh_total() {
     for (std::size_t r = 0; r < segments_.size(); ++r) {
       const Segment seg = segments_[r];
       if (seg.hi < seg.lo) continue;
-      Run(weights_.data() + static_cast<Eigen::Index>(r) * box_.width() + seg.lo,
+      Run(weights_.data() + row_offset(r) + seg.lo,
           seg.hi - seg.lo + 1) *= f;
       refresh_row(r);
     }
@@ -276,7 +282,7 @@ bool Posterior::is_possible(plume::Site searcher, int outcome) const {
     const int z = box_.lo.z + static_cast<int>(r / static_cast<std::size_t>(rows));
     const RowPlan p = plan_row(box_, likelihood_->box(), searcher, y, z);
     const double* t = p.has_table ? likelihood_->row(outcome, p.ey, p.ez) : nullptr;
-    const double* w = weights_.data() + static_cast<Eigen::Index>(r) * box_.width();
+    const double* w = weights_.data() + row_offset(r);
     Pieces pieces;
     const int n = split_row(seg.lo, seg.hi, p, r == hole_row ? searcher.x - box_.lo.x : -1, pieces);
     for (int j = 0; j < n; ++j) {
@@ -301,11 +307,11 @@ void Posterior::update(plume::Site searcher, plume::Observation o) {
   }
   const std::size_t hole_row = box_.contains(searcher) ? row_index(searcher.y, searcher.z) : kNoRow;
   if (hole_row != kNoRow) {
-    weights_[static_cast<Eigen::Index>(hole_row) * box_.width() + (searcher.x - box_.lo.x)] = 0.0;
+    weights_[row_offset(hole_row) + (searcher.x - box_.lo.x)] = 0.0;
   }
   const double outside = likelihood_->outside(k);
   const double log_outside = likelihood_->log_outside(k);
-  const bool prefetch = weights_.size() > kPrefetchAbove;
+  const bool prefetch = static_cast<Eigen::Index>(box_.volume()) > kPrefetchAbove;
   const int rows = box_.rows();
   for (std::size_t r = 0; r < segments_.size(); ++r) {
     Segment& seg = segments_[r];
@@ -313,7 +319,7 @@ void Posterior::update(plume::Site searcher, plume::Observation o) {
     const int y = box_.lo.y + static_cast<int>(r % static_cast<std::size_t>(rows));
     const int z = box_.lo.z + static_cast<int>(r / static_cast<std::size_t>(rows));
     const RowPlan p = plan_row(box_, likelihood_->box(), searcher, y, z);
-    double* w = weights_.data() + static_cast<Eigen::Index>(r) * box_.width();
+    double* w = weights_.data() + row_offset(r);
     // A whole row ruled out (on the lattice: a hit seen upwind of it).
     if (!p.has_table && outside == 0.0) {
       Run(w + seg.lo, seg.hi - seg.lo + 1).setZero();
@@ -329,7 +335,7 @@ void Posterior::update(plume::Site searcher, plume::Observation o) {
     const double* log_t =
         log_tracked_ && p.has_table ? likelihood_->log_row(k, p.ey, p.ez) : nullptr;
     double* lw =
-        log_tracked_ ? log_weights_.data() + static_cast<Eigen::Index>(r) * box_.width() : nullptr;
+        log_tracked_ ? log_weights_.data() + row_offset(r) : nullptr;
     Pieces pieces;
     const int n = split_row(seg.lo, seg.hi, p, -1, pieces);
     double sum = 0.0;
@@ -360,7 +366,7 @@ void Posterior::update(plume::Site searcher, plume::Observation o) {
 void Posterior::exclude(plume::Site site) {
   if (!box_.contains(site)) return;
   const std::size_t r = row_index(site.y, site.z);
-  const Eigen::Index i = static_cast<Eigen::Index>(r) * box_.width() + (site.x - box_.lo.x);
+  const Eigen::Index i = row_offset(r) + (site.x - box_.lo.x);
   const double old_weight = weights_[i];
   if (old_weight == 0.0) return;
   const Segment old_segment = segments_[r];
@@ -384,7 +390,7 @@ Predictive Posterior::predictive(plume::Site searcher) const {
   std::vector<double> acc(static_cast<std::size_t>(outcomes), 0.0);
   std::vector<const double*> t(static_cast<std::size_t>(outcomes), nullptr);
   const std::size_t hole_row = box_.contains(searcher) ? row_index(searcher.y, searcher.z) : kNoRow;
-  const bool prefetch = weights_.size() > kPrefetchAbove;
+  const bool prefetch = static_cast<Eigen::Index>(box_.volume()) > kPrefetchAbove;
   const int rows = box_.rows();
   for (std::size_t r = 0; r < segments_.size(); ++r) {
     const Segment seg = segments_[r];
@@ -396,7 +402,7 @@ Predictive Posterior::predictive(plume::Site searcher) const {
       for (int k = 0; k < outcomes; ++k)
         t[static_cast<std::size_t>(k)] = likelihood_->row(k, p.ey, p.ez);
     }
-    const double* w = weights_.data() + static_cast<Eigen::Index>(r) * box_.width();
+    const double* w = weights_.data() + row_offset(r);
     if (prefetch) prefetch_row(*this, r + 1, searcher, -1);
     Pieces pieces;
     const int n = split_row(seg.lo, seg.hi, p, r == hole_row ? searcher.x - box_.lo.x : -1, pieces);
@@ -441,7 +447,7 @@ double Posterior::entropy_nats() const {
   for (std::size_t r = 0; r < segments_.size(); ++r) {
     const Segment seg = segments_[r];
     if (seg.hi < seg.lo) continue;
-    const Eigen::Index at = static_cast<Eigen::Index>(r) * box_.width() + seg.lo;
+    const Eigen::Index at = row_offset(r) + seg.lo;
     const ConstRun w(weights_.data() + at, seg.hi - seg.lo + 1);
     total += w.sum();
     live += (w > 0.0).count();
@@ -460,9 +466,7 @@ double Posterior::entropy_bits() const { return entropy_nats() / std::numbers::l
 
 double Posterior::mass(plume::Site s) const {
   if (!box_.contains(s)) return 0.0;
-  return weights_[static_cast<Eigen::Index>(row_index(s.y, s.z)) * box_.width() +
-                  (s.x - box_.lo.x)] *
-         scale_;
+  return weights_[row_offset(row_index(s.y, s.z)) + (s.x - box_.lo.x)] * scale_;
 }
 
 plume::Site Posterior::map_site() const {
@@ -472,7 +476,7 @@ plume::Site Posterior::map_site() const {
     const Segment seg = segments_[r];
     if (seg.hi < seg.lo) continue;
     const double m =
-        ConstRun(weights_.data() + static_cast<Eigen::Index>(r) * box_.width() + seg.lo,
+        ConstRun(weights_.data() + row_offset(r) + seg.lo,
                  seg.hi - seg.lo + 1)
             .maxCoeff();
     if (m > best) {  // strict: ties keep the earlier row
@@ -480,7 +484,7 @@ plume::Site Posterior::map_site() const {
       best_row = r;
     }
   }
-  const double* w = weights_.data() + static_cast<Eigen::Index>(best_row) * box_.width();
+  const double* w = weights_.data() + row_offset(best_row);
   int i = segments_[best_row].lo;
   while (w[i] != best) ++i;  // the first column holding the maximum
   const int rows = box_.rows();
@@ -498,7 +502,7 @@ std::array<double, 3> Posterior::mean() const {
     const Segment seg = segments_[r];
     if (seg.hi < seg.lo) continue;
     const Eigen::Index n = seg.hi - seg.lo + 1;
-    const ConstRun w(weights_.data() + static_cast<Eigen::Index>(r) * box_.width() + seg.lo, n);
+    const ConstRun w(weights_.data() + row_offset(r) + seg.lo, n);
     const double s = w.sum();
     total += s;
     sx += (w * columns_.segment(seg.lo, n)).sum();
@@ -513,7 +517,7 @@ std::size_t Posterior::live_cells() const {
   for (std::size_t r = 0; r < segments_.size(); ++r) {
     const Segment seg = segments_[r];
     if (seg.hi < seg.lo) continue;
-    const ConstRun w(weights_.data() + static_cast<Eigen::Index>(r) * box_.width() + seg.lo,
+    const ConstRun w(weights_.data() + row_offset(r) + seg.lo,
                      seg.hi - seg.lo + 1);
     live += static_cast<std::size_t>((w > 0.0).count());
   }
@@ -545,7 +549,7 @@ double Posterior::total() const {
   for (std::size_t r = 0; r < segments_.size(); ++r) {
     const Segment seg = segments_[r];
     if (seg.hi < seg.lo) continue;
-    sum += ConstRun(weights_.data() + static_cast<Eigen::Index>(r) * box_.width() + seg.lo,
+    sum += ConstRun(weights_.data() + row_offset(r) + seg.lo,
                     seg.hi - seg.lo + 1)
                .sum();
   }
@@ -590,7 +594,7 @@ void Posterior::weight_rows(const std::vector<double>& factors) {
   for (std::size_t r = 0; r < factors.size(); ++r) {
     const Segment seg = segments_[r];
     if (seg.hi < seg.lo) continue;
-    Run(weights_.data() + static_cast<Eigen::Index>(r) * box_.width() + seg.lo, seg.hi - seg.lo + 1) *= factors[r];
+    Run(weights_.data() + row_offset(r) + seg.lo, seg.hi - seg.lo + 1) *= factors[r];
     refresh_row(r);
   }
   refresh_total();

@@ -7,7 +7,11 @@
 // Storage: unnormalised weights in one Eigen array (x fastest, then y, then z), a scale
 // that normalises them, and per row (y, z) the live segment [lo, hi] outside which every
 // weight is exactly 0. Every pass runs over live segments only, so its cost follows the
-// live support, which shrinks as the cones of successive hits nest.
+// live support, which shrinks as the cones of successive hits nest. Each row may be
+// stored with a margin of zero cells on either side (the row's columns -margin .. -1 and
+// width .. width + margin - 1), so that a pass reading a window around a site near the
+// box's edge needs no padded copy of the rows (inference/folded_look.hpp); a margin changes
+// where a row lies in storage, never a value or the order of a sum.
 //
 // Invariants, after every operation: weights finite and >= 0, no NaN; the probabilities
 // sum to 1 within 1e-12 relative (renormalised physically whenever the raw total leaves
@@ -54,9 +58,15 @@ struct Predictive {
 
 class Posterior {
  public:
-  // Uniform over `box`. The caller applies the first contact with update(), which also
-  // confines the support to that contact's cone.
-  Posterior(std::shared_ptr<const Likelihood> likelihood, SiteBox box);
+  // Uniform over `box`, each row stored with `row_margin` zero cells on either side. The
+  // caller applies the first contact with update(), which also confines the support to
+  // that contact's cone. Throws std::invalid_argument for a margin that is negative or not
+  // a multiple of kMarginMultiple.
+  Posterior(std::shared_ptr<const Likelihood> likelihood, SiteBox box, int row_margin = 0);
+  // Margins come in multiples of 8 doubles (64 bytes), so that every row starts at the
+  // same offset within a vector as without them: vectorised sums, which peel to an aligned
+  // start, then add in the same order.
+  static constexpr int kMarginMultiple = 8;
 
   // Bayes' rule for observing `o` at `searcher`, which is not the source: the mass at
   // `searcher` becomes 0, every other weight is multiplied by P(o | source).
@@ -95,19 +105,24 @@ class Posterior {
 
   // Read access for planners that run their own fused passes (infotaxis): the raw
   // weights, the factor that turns them into probabilities, and the live segment of each
-  // row. Row r covers sites (box.lo.x + i, box.lo.y + r % rows, box.lo.z + r / rows).
+  // row. Row r covers sites (box.lo.x + i, box.lo.y + r % rows, box.lo.z + r / rows), and
+  // its column i is weights()[r * row_stride() + i], for -row_margin() <= i < width +
+  // row_margin() (0 outside the box).
   struct Segment {
     int lo = 0;  // first live column index, inclusive
     int hi = -1;  // last live column index, inclusive; hi < lo for an empty row
   };
-  const Eigen::ArrayXd& weights() const { return weights_; }
-  // log w of the raw weights, for planners that need the log-posterior without a
-  // logarithm per cell per step: log w where w > 0, some finite value where w = 0. The
-  // first call computes it (one vectorised pass); from then on every update keeps it
-  // current by adding log-likelihood table entries, and it is recomputed exactly whenever
-  // the weights are renormalised physically. A posterior never asked pays nothing. The
-  // first call mutates a cache: do not make it concurrently with other calls.
-  const Eigen::ArrayXd& log_weights() const;
+  const double* weights() const { return weights_.data() + margin_; }
+  std::ptrdiff_t row_stride() const { return stride_; }
+  int row_margin() const { return margin_; }
+  // log w of the raw weights, laid out as weights(), for planners that need the
+  // log-posterior without a logarithm per cell per step: log w where w > 0, some finite
+  // value where w = 0. The first call computes it (one vectorised pass); from then on
+  // every update keeps it current by adding log-likelihood table entries, and it is
+  // recomputed exactly whenever the weights are renormalised physically. A posterior never
+  // asked pays nothing. The first call mutates a cache: do not make it concurrently with
+  // other calls.
+  const double* log_weights() const;
   double scale() const { return scale_; }
   const std::vector<Segment>& segments() const { return segments_; }
   // Per row, the sum of its raw weights (0 for an empty row), kept current by every
@@ -123,7 +138,9 @@ class Posterior {
  private:
   std::shared_ptr<const Likelihood> likelihood_;
   SiteBox box_;
-  Eigen::ArrayXd weights_;
+  int margin_ = 0;
+  Eigen::Index stride_ = 0;  // width + 2 margin_
+  Eigen::ArrayXd weights_;  // rows of stride_ cells, column 0 of row r at r stride_ + margin_
   double scale_ = 1.0;
   std::vector<Segment> segments_;
   // The raw weight sum of each row, kept current by every operation, so that rows an
@@ -134,6 +151,7 @@ class Posterior {
   mutable std::vector<double> row_w_log_w_;
   mutable bool log_tracked_ = false;
 
+  Eigen::Index row_offset(std::size_t r) const { return static_cast<Eigen::Index>(r) * stride_ + margin_; }
   void compute_log_weights() const;
   // Row r's sum of w log w from its weights and logs (log-tracked posteriors only).
   void refresh_row_w_log_w(std::size_t r) const;

@@ -18,8 +18,7 @@ double row_weight(const BeliefView& b, std::size_t r) {
   const auto seg = (*b.segments)[r];
   if (seg.hi < seg.lo) return 0.0;
   if (b.row_sums != nullptr) return b.row_sums[r];
-  const auto width = static_cast<std::size_t>(b.shape->box().width());
-  const double* w = b.weights + r * width;
+  const double* w = b.weights + r * static_cast<std::size_t>(b.stride);
   double sum = 0.0;
   for (int i = seg.lo; i <= seg.hi; ++i) sum += w[i];
   return sum;
@@ -42,13 +41,13 @@ RowMasses RowMasses::of(const BeliefView& b, int blocks) {
   if (!(total > 0.0)) throw std::invalid_argument("the belief's row masses need a positive total mass");
   for (double& m : out.mass_) m /= total;
   if (blocks == 1) return out;
-  const auto width = static_cast<std::size_t>(box.width());
+  const auto stride = static_cast<std::size_t>(b.stride);
   out.row_blocks_.resize(out.mass_.size());
   for (std::size_t r = 0; r < out.mass_.size(); ++r) {
     const auto seg = (*b.segments)[r];
     if (seg.hi < seg.lo) continue;
     Blocks& row = out.row_blocks_[r];
-    const double* w = b.weights + r * width;
+    const double* w = b.weights + r * stride;
     const double row_total = out.mass_[r] * total;
     double so_far = 0.0;
     row.first_x.push_back(box.lo.x + seg.lo);
@@ -108,7 +107,7 @@ double worst_stranding_factor(const BeliefView& b, const RowMasses& prior, const
       continue;
     }
     const RowMasses::Blocks& blocks = prior.blocks_of(first.y, first.z);
-    const double* w = b.weights + r * static_cast<std::size_t>(box.width());
+    const double* w = b.weights + r * static_cast<std::size_t>(b.stride);
     for (std::size_t j = 0; j < blocks.mass.size(); ++j) {
       const int lo = std::max(blocks.first_x[j] - box.lo.x, seg.lo);
       const int hi = std::min(j + 1 < blocks.mass.size() ? blocks.first_x[j + 1] - box.lo.x - 1 : seg.hi, seg.hi);

@@ -43,7 +43,7 @@ Eigen::VectorXd AlphaVectorPolicy::scores(const inference::Posterior& posterior,
   const auto& table = *by_state_;
   Eigen::RowVectorXd total = Eigen::RowVectorXd::Zero(table.cols());
   const inference::SiteBox& box = posterior.box();
-  const Eigen::ArrayXd& w = posterior.weights();
+  const double* w = posterior.weights();
   const auto& segments = posterior.segments();
   const int rows = box.rows();
   for (std::size_t r = 0; r < segments.size(); ++r) {
@@ -51,9 +51,9 @@ Eigen::VectorXd AlphaVectorPolicy::scores(const inference::Posterior& posterior,
     if (seg.hi < seg.lo) continue;
     const int y = box.lo.y + static_cast<int>(r % static_cast<std::size_t>(rows));
     const int z = box.lo.z + static_cast<int>(r / static_cast<std::size_t>(rows));
-    const std::size_t base = r * static_cast<std::size_t>(box.width());
+    const std::size_t base = r * static_cast<std::size_t>(posterior.row_stride());
     for (int i = seg.lo; i <= seg.hi; ++i) {
-      const double p = w[static_cast<Eigen::Index>(base + static_cast<std::size_t>(i))];
+      const double p = w[base + static_cast<std::size_t>(i)];
       // Only cells with mass: an infinite entry (a forbidden stranding) must not meet a 0.
       if (p <= 0.0) continue;
       const plume::Site s{box.lo.x + i, y, z};

@@ -204,10 +204,12 @@ double InfotaxisPolicy::best_value(const inference::BeliefView& b, plume::Site f
         const auto& box = b.shape->box();
         const auto& lik = b.shape->likelihood();
         const auto& tbox = lik.box();
-        const auto width = static_cast<std::size_t>(box.width());
-        if (sc.weights.size() != static_cast<Eigen::Index>(box.volume())) {
-          sc.weights.setZero(static_cast<Eigen::Index>(box.volume()));
-          sc.log_weights.setZero(static_cast<Eigen::Index>(box.volume()));
+        // Laid out as the belief's rows (its stride, no margin), so one index serves both.
+        const auto stride = static_cast<std::size_t>(b.stride);
+        const auto size = static_cast<Eigen::Index>(b.segments->size() * stride);
+        if (sc.weights.size() != size) {
+          sc.weights.setZero(size);
+          sc.log_weights.setZero(size);
         }
         sc.segments = *b.segments;
         const auto rows = static_cast<std::size_t>(box.rows());
@@ -216,7 +218,7 @@ double InfotaxisPolicy::best_value(const inference::BeliefView& b, plume::Site f
           if (seg.hi < seg.lo) continue;
           const int y = box.lo.y + static_cast<int>(r % rows);
           const int z = box.lo.z + static_cast<int>(r / rows);
-          const auto cell = r * width + static_cast<std::size_t>(seg.lo);
+          const auto cell = r * stride + static_cast<std::size_t>(seg.lo);
           const auto n = static_cast<Eigen::Index>(seg.hi - seg.lo + 1);
           Segment w(sc.weights.data() + cell, n);
           Segment lw(sc.log_weights.data() + cell, n);
@@ -227,7 +229,7 @@ double InfotaxisPolicy::best_value(const inference::BeliefView& b, plume::Site f
           for (int i = seg.lo; i <= seg.hi; ++i) {
             const int ex = box.lo.x + i - dest.x;
             const plume::Offset e{ex, ey, ez};
-            const auto c = r * width + static_cast<std::size_t>(i);
+            const auto c = r * stride + static_cast<std::size_t>(i);
             if (tbox.contains(e)) {
               const double* row = lik.row(k, ey, ez);
               const double* log_row = lik.log_row(k, ey, ez);
@@ -240,10 +242,16 @@ double InfotaxisPolicy::best_value(const inference::BeliefView& b, plume::Site f
           }
         }
         if (box.contains(dest)) {
-          const auto c = b.shape->row_index(dest.y, dest.z) * width + static_cast<std::size_t>(dest.x - box.lo.x);
+          const auto c = b.shape->row_index(dest.y, dest.z) * stride + static_cast<std::size_t>(dest.x - box.lo.x);
           sc.weights[static_cast<Eigen::Index>(c)] = 0.0;
         }
-        const inference::BeliefView next{b.shape, sc.weights.data(), sc.log_weights.data(), &sc.segments, b.scale / p};
+        inference::BeliefView next;
+        next.shape = b.shape;
+        next.weights = sc.weights.data();
+        next.log_weights = sc.log_weights.data();
+        next.segments = &sc.segments;
+        next.scale = b.scale / p;
+        next.stride = b.stride;
         rest += p * best_value(next, dest, depth - 1, s, nullptr, nullptr);
       }
       value = (1.0 - s.discount) * cost + s.discount * rest;
@@ -311,7 +319,7 @@ std::size_t InfotaxisPolicy::sweep_move(const inference::BeliefView& b, plume::S
   if (from.y < box.lo.y || from.y > box.hi.y || from.z < box.lo.z || from.z > box.hi.z) return scores.size();
   const auto r = b.shape->row_index(from.y, from.z);
   const auto seg = (*b.segments)[r];
-  const double* row = b.weights + r * static_cast<std::size_t>(box.width());
+  const double* row = b.weights + r * static_cast<std::size_t>(b.stride);
   const int here = from.x - box.lo.x;
   int step = 0;
   for (int d = 1; step == 0 && (here - d >= seg.lo || here + d <= seg.hi); ++d) {

@@ -28,7 +28,7 @@ std::optional<plume::Site> reachable_map_site(const inference::Posterior& poster
   // The rare case: scan the live cells in storage order, so that ties go to the lowest
   // (z, y, x) as in map_site().
   const inference::SiteBox& box = posterior.box();
-  const Eigen::ArrayXd& weights = posterior.weights();
+  const double* weights = posterior.weights();
   const auto& segments = posterior.segments();
   std::optional<plume::Site> best;
   double best_weight = 0.0;
@@ -36,7 +36,7 @@ std::optional<plume::Site> reachable_map_site(const inference::Posterior& poster
     const auto row = static_cast<int>(r);
     const int y = box.lo.y + row % box.rows();
     const int z = box.lo.z + row / box.rows();
-    const Eigen::Index offset = static_cast<Eigen::Index>(r) * box.width();
+    const Eigen::Index offset = static_cast<Eigen::Index>(r) * posterior.row_stride();
     for (int i = segments[r].lo; i <= segments[r].hi; ++i) {
       const double w = weights[offset + i];
       if (w <= best_weight) continue;

@@ -69,12 +69,12 @@ Marginals marginals(const inference::Posterior& posterior) {
   Eigen::Map<Eigen::ArrayXd> columns(m.along[0].data(), box.width());
   const auto& segments = posterior.segments();
   const auto rows = static_cast<std::size_t>(box.rows());
-  const double* w = posterior.weights().data();
+  const double* w = posterior.weights();
   for (std::size_t r = 0; r < segments.size(); ++r) {
     const auto seg = segments[r];
     if (seg.hi < seg.lo) continue;
     const Eigen::Index n = seg.hi - seg.lo + 1;
-    const Eigen::Map<const Eigen::ArrayXd> run(w + r * static_cast<std::size_t>(box.width()) + seg.lo, n);
+    const Eigen::Map<const Eigen::ArrayXd> run(w + r * static_cast<std::size_t>(posterior.row_stride()) + seg.lo, n);
     columns.segment(seg.lo, n) += run;
     const double sum = run.sum();
     m.along[1][r % rows] += sum;

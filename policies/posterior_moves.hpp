@@ -58,14 +58,14 @@ void for_each_live_cell(const inference::Posterior& posterior, Visit&& visit) {
   const inference::SiteBox& box = posterior.box();
   const auto& segments = posterior.segments();
   const auto rows = static_cast<std::size_t>(box.rows());
-  const auto width = static_cast<std::size_t>(box.width());
-  const double* w = posterior.weights().data();
+  const auto stride = static_cast<std::size_t>(posterior.row_stride());
+  const double* w = posterior.weights();
   for (std::size_t r = 0; r < segments.size(); ++r) {
     const auto seg = segments[r];
     const int y = box.lo.y + static_cast<int>(r % rows);
     const int z = box.lo.z + static_cast<int>(r / rows);
     for (int i = seg.lo; i <= seg.hi; ++i) {
-      const double weight = w[r * width + static_cast<std::size_t>(i)];
+      const double weight = w[r * stride + static_cast<std::size_t>(i)];
       if (weight > 0.0) visit(plume::Site{box.lo.x + i, y, z}, weight);
     }
   }

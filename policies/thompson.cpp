@@ -14,12 +14,12 @@ namespace olfsearch::policies {
 plume::Site draw_source(const inference::Posterior& posterior, plume::Rng& rng) {
   const inference::SiteBox& box = posterior.box();
   const auto& segments = posterior.segments();
-  const auto width = static_cast<std::size_t>(box.width());
+  const auto stride = static_cast<std::size_t>(posterior.row_stride());
   const auto rows = static_cast<std::size_t>(box.rows());
-  const double* w = posterior.weights().data();
+  const double* w = posterior.weights();
   const auto run = [&](std::size_t r) {
     const auto seg = segments[r];
-    return Eigen::Map<const Eigen::ArrayXd>(w + r * width + static_cast<std::size_t>(seg.lo), seg.hi - seg.lo + 1);
+    return Eigen::Map<const Eigen::ArrayXd>(w + r * stride + static_cast<std::size_t>(seg.lo), seg.hi - seg.lo + 1);
   };
   const auto site = [&](std::size_t r, int i) {
     return plume::Site{box.lo.x + i, box.lo.y + static_cast<int>(r % rows), box.lo.z + static_cast<int>(r / rows)};
@@ -43,7 +43,7 @@ plume::Site draw_source(const inference::Posterior& posterior, plume::Rng& rng) 
       continue;
     }
     for (int i = seg.lo; i <= seg.hi; ++i) {
-      const double weight = w[r * width + static_cast<std::size_t>(i)];
+      const double weight = w[r * stride + static_cast<std::size_t>(i)];
       if (weight <= 0.0) continue;
       last = site(r, i);
       if (u < weight) return last;

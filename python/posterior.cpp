@@ -21,9 +21,10 @@ py::array weights_view(const inference::Posterior& p, py::handle owner) {
   const auto width = static_cast<py::ssize_t>(box.width());
   const auto rows = static_cast<py::ssize_t>(box.rows());
   const auto layers = static_cast<py::ssize_t>(box.layers());
+  const auto stride = static_cast<py::ssize_t>(p.row_stride());
   constexpr auto item = static_cast<py::ssize_t>(sizeof(double));
-  py::array view(py::dtype::of<double>(), {layers, rows, width},
-                 {rows * width * item, width * item, item}, p.weights().data(), owner);
+  py::array view(py::dtype::of<double>(), {layers, rows, width}, {rows * stride * item, stride * item, item},
+                 p.weights(), owner);
   // The posterior keeps its invariants (no negative weight, the row segments) only if
   // nothing else writes its weights.
   py::detail::array_proxy(view.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;

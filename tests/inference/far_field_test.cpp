@@ -186,14 +186,14 @@ TEST(PosteriorRowSums, MatchTheCellsAfterManyUpdates) {
     const Posterior& p = s.posterior;
     (void)p.log_weights();
     const auto& seg = p.segments();
-    const auto width = static_cast<std::size_t>(p.box().width());
     ASSERT_EQ(p.row_w_log_w().size(), seg.size());
     for (std::size_t r = 0; r < seg.size(); ++r) {
       double w = 0.0;
       double wlw = 0.0;
+      const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(r) * p.row_stride();
       for (int i = seg[r].lo; i <= seg[r].hi; ++i) {
-        w += p.weights()[static_cast<Eigen::Index>(r * width) + i];
-        wlw += p.weights()[static_cast<Eigen::Index>(r * width) + i] * p.log_weights()[static_cast<Eigen::Index>(r * width) + i];
+        w += p.weights()[row + i];
+        wlw += p.weights()[row + i] * p.log_weights()[row + i];
       }
       EXPECT_NEAR(p.row_sums()[r], w, 1e-12 * std::abs(w));
       EXPECT_NEAR(p.row_w_log_w()[r], wlw, 1e-11 * std::max(1.0, std::abs(wlw)));

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <vector>
@@ -163,32 +164,66 @@ TEST(FoldedLook, ABoundedFoldedLookStaysWithinTheBound) {
   }
 }
 
-// A look whose reads all lie inside the box and in live, unskipped rows reads the belief in
-// place; one more destination at the grid's edge makes the look copy the window instead.
-// Each destination reads the same cells either way, so its sums are the same bit for bit.
+// The same belief as `b`, promising nothing beyond its box: no zero margins, and possibly
+// stale cells outside its segments (as a lookahead's hypothetical belief).
+BeliefView promising_nothing(BeliefView b) {
+  b.margin = 0;
+  b.zero_outside_segments = false;
+  return b;
+}
+
+// A look reads the belief in place when every read lies in its storage: inside the box and
+// in live, unskipped rows, or in the zero margins of a posterior's rows. Otherwise it reads
+// a copy of the window. Each destination reads the same cells either way, so its sums are
+// the same bit for bit.
 TEST(FoldedLook, ReadingInPlaceAndFromTheCopyGiveTheSameSums) {
-  const Search s = isotropic_search(201, 5, 6);
-  const auto lik = s.posterior.shared_likelihood();
-  const auto law = FoldedLaw::of(lik);
-  ASSERT_NE(law, nullptr);
-  const FarField far(lik, far_field_budget(lik->outcome_count(), 1e-9).theta);
-  const BeliefView b = BeliefView::of(s.posterior);
-  const SiteBox& box = s.posterior.box();
-  // The conditions of reading in place: every read within the box, no row skipped.
-  const int reach = std::max(far.reach().x, far.reach().y) + kernels::kLanes;
-  ASSERT_GT(s.position.x - reach, box.lo.x);
-  ASSERT_LT(s.position.x + reach, box.hi.x);
-  ASSERT_GT(s.position.y - reach, box.lo.y);
-  ASSERT_LT(s.position.y + reach, box.hi.y);
-  FarFieldCut cut;
-  cut.supports = far.supports();
-  cut.reach = far.reach();
-  std::vector<Site> dest = neighbours(s.position);
-  FoldedBelief scratch;
-  const std::vector<double> in_place = folded(b, dest, *law, scratch, cut);
-  dest.push_back({box.hi.x, s.position.y, 0});
-  const std::vector<double> copied = folded(b, dest, *law, scratch, cut);
-  for (std::size_t j = 0; j + 1 < dest.size(); ++j) EXPECT_EQ(in_place[j], copied[j]) << plume::to_string(dest[j]);
+  {  // A bounded look away from the walls, in place without margins; an edge destination copies.
+    const Search s = isotropic_search(201, 5, 6);
+    const auto lik = s.posterior.shared_likelihood();
+    const auto law = FoldedLaw::of(lik);
+    ASSERT_NE(law, nullptr);
+    const FarField far(lik, far_field_budget(lik->outcome_count(), 1e-9).theta);
+    const BeliefView b = promising_nothing(BeliefView::of(s.posterior));
+    const SiteBox& box = s.posterior.box();
+    const int reach = std::max(far.reach().x, far.reach().y) + kernels::kLanes;
+    ASSERT_GT(s.position.x - reach, box.lo.x);
+    ASSERT_LT(s.position.x + reach, box.hi.x);
+    ASSERT_GT(s.position.y - reach, box.lo.y);
+    ASSERT_LT(s.position.y + reach, box.hi.y);
+    FarFieldCut cut;
+    cut.supports = far.supports();
+    cut.reach = far.reach();
+    std::vector<Site> dest = neighbours(s.position);
+    FoldedBelief scratch;
+    const std::vector<double> in_place = folded(b, dest, *law, scratch, cut);
+    EXPECT_FALSE(scratch.copied());
+    dest.push_back({box.hi.x, s.position.y, 0});
+    const std::vector<double> copied = folded(b, dest, *law, scratch, cut);
+    EXPECT_TRUE(scratch.copied());
+    for (std::size_t j = 0; j + 1 < dest.size(); ++j) EXPECT_EQ(in_place[j], copied[j]) << plume::to_string(dest[j]);
+  }
+  // Exact looks on the standard grid read far past the walls: in place only within the
+  // posterior's margins (folded_row_margin), from every destination within a cell of the
+  // box, corners outside it included.
+  for (const std::uint64_t seed : {3u, 8u}) {
+    const Search s = isotropic_search(19, seed, 5);
+    const auto law = FoldedLaw::of(s.posterior.shared_likelihood());
+    ASSERT_NE(law, nullptr);
+    const SiteBox& box = s.posterior.box();
+    EXPECT_EQ(s.posterior.row_margin(), folded_row_margin(s.posterior.likelihood(), box));
+    EXPECT_GT(s.posterior.row_margin(), 0);
+    const BeliefView b = BeliefView::of(s.posterior);
+    for (const std::vector<Site>& dest :
+         {neighbours(s.position), std::vector<Site>{{box.lo.x - 1, box.lo.y - 1, 0}, {box.hi.x + 1, box.hi.y + 1, 0},
+                                                    {box.lo.x - 1, box.hi.y + 1, 0}, {box.hi.x + 1, box.lo.y, 0}}}) {
+      FoldedBelief scratch;
+      const std::vector<double> in_place = folded(b, dest, *law, scratch);
+      EXPECT_FALSE(scratch.copied());
+      const std::vector<double> copied = folded(promising_nothing(b), dest, *law, scratch);
+      EXPECT_TRUE(scratch.copied());
+      for (std::size_t j = 0; j < dest.size(); ++j) EXPECT_EQ(in_place[j], copied[j]) << plume::to_string(dest[j]);
+    }
+  }
 }
 
 TEST(FoldedBelief, ServesOnlyItsLawsPlanarBeliefsWithNearDestinations) {

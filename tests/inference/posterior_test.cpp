@@ -13,10 +13,13 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "inference/isotropic_likelihood.hpp"
 #include "inference/lattice_likelihood.hpp"
 #include "plume/exact_sampler.hpp"
+#include "plume/isotropic_world.hpp"
 #include "plume/lattice_law.hpp"
 #include "plume/move.hpp"
 #include "plume/random.hpp"
@@ -178,19 +181,35 @@ void expect_close(double actual, double expected, const std::string& what) {
   }
 }
 
+// Every row's columns -margin .. width + margin - 1 of `cells` (the weights or their logs,
+// laid out as Posterior::weights()), in storage order.
+Eigen::ArrayXd rows_of(const Posterior& post, const double* cells, int margin = 0) {
+  const int width = post.box().width();
+  const auto n = static_cast<Eigen::Index>(width + 2 * margin);
+  Eigen::ArrayXd out(static_cast<Eigen::Index>(post.segments().size()) * n);
+  for (std::size_t r = 0; r < post.segments().size(); ++r) {
+    const double* row = cells + static_cast<std::ptrdiff_t>(r) * post.row_stride();
+    for (int i = -margin; i < width + margin; ++i) out[static_cast<Eigen::Index>(r) * n + i + margin] = row[i];
+  }
+  return out;
+}
+
 // The storage invariants of the header: weights finite and >= 0, exactly 0 outside each
-// row's live segment, whose ends hold positive weights; the total is 1.
+// row's live segment (its zero margins included), whose ends hold positive weights; the
+// total is 1.
 void expect_invariants(const Posterior& post) {
-  const Eigen::ArrayXd& w = post.weights();
+  const int margin = post.row_margin();
+  const Eigen::ArrayXd w = rows_of(post, post.weights(), margin);
   ASSERT_TRUE(w.isFinite().all());
   ASSERT_TRUE((w >= 0.0).all());
   const int width = post.box().width();
+  const int n = width + 2 * margin;
   for (std::size_t r = 0; r < post.segments().size(); ++r) {
     const Posterior::Segment seg = post.segments()[r];
-    const auto row = w.segment(static_cast<Eigen::Index>(r) * width, width);
-    for (int i = 0; i < width; ++i) {
+    const auto row = w.segment(static_cast<Eigen::Index>(r) * n + margin, width);
+    for (int i = -margin; i < width + margin; ++i) {
       if (i < seg.lo || i > seg.hi) {
-        ASSERT_EQ(row[i], 0.0) << "row " << r << " column " << i;
+        ASSERT_EQ(row.data()[i], 0.0) << "row " << r << " column " << i;
       }
     }
     if (seg.lo <= seg.hi) {
@@ -252,8 +271,8 @@ void expect_in_cones(const Posterior& post, const std::vector<Site>& origins) {
 // adds one rounded log-table entry (error <= eps (|log w| + |log L|)), so after `steps`
 // updates the drift is at most steps x eps x that magnitude; `magnitude` bounds it.
 void expect_log_weights(const Posterior& post, long steps, double magnitude) {
-  const Eigen::ArrayXd& lw = post.log_weights();
-  const Eigen::ArrayXd& w = post.weights();
+  const Eigen::ArrayXd lw = rows_of(post, post.log_weights());
+  const Eigen::ArrayXd w = rows_of(post, post.weights());
   ASSERT_TRUE(lw.isFinite().all());
   const double bound =
       static_cast<double>(std::max(1L, steps)) * std::numeric_limits<double>::epsilon() * magnitude;
@@ -522,9 +541,9 @@ TEST(Posterior, ExcludeZeroesTheSiteAndRenormalisesTheRest) {
 TEST(Posterior, RefusesToExcludeItsOnlyLiveCellAndStaysUnchanged) {
   Posterior post(small_exact(), SiteBox{{0, 0}, {0, 1}});
   post.exclude({0, 0});
-  const Eigen::ArrayXd before = post.weights();
+  const Eigen::ArrayXd before = rows_of(post, post.weights());
   EXPECT_THROW(post.exclude({0, 1}), std::domain_error);
-  EXPECT_TRUE((post.weights() == before).all());
+  EXPECT_TRUE((rows_of(post, post.weights()) == before).all());
   EXPECT_DOUBLE_EQ(post.mass({0, 1}), 1.0);
   expect_invariants(post);
 }
@@ -549,11 +568,11 @@ TEST(Posterior, AnImpossibleObservationThrowsAndLeavesThePosteriorUnchanged) {
   const auto likelihood = small_exact();
   Posterior post = lattice_prior(likelihood, {0, 8}, Observation::lattice_hit(0), 6);
   post.update({1, 8}, Observation::nothing());
-  const Eigen::ArrayXd weights = post.weights();
+  const Eigen::ArrayXd weights = rows_of(post, post.weights());
   const auto segments = post.segments();
   const double scale = post.scale();
   const auto expect_unchanged = [&] {
-    EXPECT_TRUE((post.weights() == weights).all());
+    EXPECT_TRUE((rows_of(post, post.weights()) == weights).all());
     EXPECT_EQ(post.scale(), scale);
     ASSERT_EQ(post.segments().size(), segments.size());
     for (std::size_t r = 0; r < segments.size(); ++r) {
@@ -642,7 +661,7 @@ void run_million_misses(const std::vector<Site>& path, int repeats) {
   EXPECT_GE(h, 0.0);
   EXPECT_LE(h, std::log(static_cast<double>(post.live_cells())));
   // The raw weights are renormalised, never left to under- or overflow.
-  const double raw = post.weights().sum();
+  const double raw = rows_of(post, post.weights()).sum();
   EXPECT_GE(raw, 1e-200);
   EXPECT_LE(raw, 1e200);
 }
@@ -658,6 +677,98 @@ TEST(Posterior, AMillionMissesAlongACrosswindSweepLeaveItFiniteAndNormalised) {
 TEST(Posterior, RefusesAnEmptyBoxOrNoLikelihood) {
   EXPECT_THROW(Posterior(small_exact(), SiteBox{{1, 0}, {0, 3}}), std::invalid_argument);
   EXPECT_THROW(Posterior(nullptr, SiteBox{{0, 0}, {1, 1}}), std::invalid_argument);
+}
+
+// --- Rows stored with zero margins ---------------------------------------------------------
+
+// Everything a posterior says, compared exactly: margins move rows in storage and keep
+// every row at the same offset within a vector, so no value and no rounding may differ.
+void expect_identical(const Posterior& a, const Posterior& b, Site searcher, const std::string& where) {
+  ASSERT_EQ(a.segments().size(), b.segments().size()) << where;
+  for (std::size_t r = 0; r < a.segments().size(); ++r) {
+    EXPECT_EQ(a.segments()[r].lo, b.segments()[r].lo) << where << " row " << r;
+    EXPECT_EQ(a.segments()[r].hi, b.segments()[r].hi) << where << " row " << r;
+    EXPECT_EQ(a.row_sums()[r], b.row_sums()[r]) << where << " row " << r;
+    EXPECT_EQ(a.row_w_log_w()[r], b.row_w_log_w()[r]) << where << " row " << r;
+  }
+  EXPECT_TRUE((rows_of(a, a.weights()) == rows_of(b, b.weights())).all()) << where;
+  EXPECT_TRUE((rows_of(a, a.log_weights()) == rows_of(b, b.log_weights())).all()) << where;
+  EXPECT_EQ(a.scale(), b.scale()) << where;
+  EXPECT_EQ(a.entropy_nats(), b.entropy_nats()) << where;
+  EXPECT_EQ(a.total(), b.total()) << where;
+  EXPECT_EQ(a.map_site(), b.map_site()) << where;
+  EXPECT_EQ(a.mean(), b.mean()) << where;
+  EXPECT_EQ(a.live_cells(), b.live_cells()) << where;
+  const Predictive pa = a.predictive(searcher);
+  const Predictive pb = b.predictive(searcher);
+  EXPECT_EQ(pa.found, pb.found) << where;
+  EXPECT_EQ(pa.outcome, pb.outcome) << where;
+}
+
+TEST(Posterior, RowMarginsChangeNoValueAndNoSum) {
+  {  // Isotropic: an odd width, so that the rows start at every offset within a vector.
+    plume::IsotropicParams params;
+    params.dims = 2;
+    params.lambda = 1.0;
+    params.intensity = 2.0;
+    params.grid_size = 23;
+    const plume::IsotropicWorld world(params);
+    const auto likelihood = make_isotropic_likelihood(world.params());
+    const SiteBox box = isotropic_grid_box(world.params());
+    Posterior plain(likelihood, box);
+    Posterior padded(likelihood, box, 16);
+    EXPECT_EQ(padded.row_margin(), 16);
+    EXPECT_EQ(padded.row_stride(), box.width() + 32);
+    (void)plain.log_weights();
+    (void)padded.log_weights();
+    plume::Rng rng(21);
+    Site r{(box.lo.x + box.hi.x) / 2, (box.lo.y + box.hi.y) / 2, 0};
+    const plume::Site source{r.x + 3, r.y - 4, 0};
+    for (int step = 0; step < 60; ++step) {
+      const plume::Observation o = world.observe(source, r, rng);
+      plain.update(r, o);
+      padded.update(r, o);
+      expect_invariants(padded);
+      expect_identical(plain, padded, r, "isotropic step " + std::to_string(step));
+      const auto moves = world.moves();
+      Site next = world.apply(r, moves[static_cast<std::size_t>(step * 7 + 3) % moves.size()]);
+      r = next == source ? r : next;
+    }
+  }
+  {  // The lattice: rows ruled out whole, a scale-free row weighting, an exclusion.
+    const auto likelihood = make_lattice_likelihood("gauss", plume::PlumeParams{}, 12);
+    const Site start{0, 11};
+    const Posterior seed = lattice_prior(likelihood, start, Observation::lattice_hit(0), 10);
+    Posterior plain(likelihood, seed.box());
+    Posterior padded(likelihood, seed.box(), 8);
+    std::vector<double> factors;
+    for (std::size_t row = 0; row < plain.segments().size(); ++row) factors.push_back(1.0 / (1.0 + row));
+    plain.weight_rows(factors);
+    padded.weight_rows(factors);
+    (void)plain.log_weights();
+    (void)padded.log_weights();
+    const std::vector<std::pair<Site, Observation>> path{
+        {start, Observation::lattice_hit(0)},      {{1, 11}, Observation::nothing()},
+        {{1, 10}, Observation::nothing()},         {{0, 10}, Observation::lattice_hit(-1)},
+        {{0, 9}, Observation::nothing()},          {{-1, 9}, Observation::nothing()}};
+    for (std::size_t step = 0; step < path.size(); ++step) {
+      plain.update(path[step].first, path[step].second);
+      padded.update(path[step].first, path[step].second);
+      expect_invariants(padded);
+      expect_identical(plain, padded, path[step].first, "lattice step " + std::to_string(step));
+    }
+    const Site map = plain.map_site();
+    plain.exclude(map);
+    padded.exclude(map);
+    expect_invariants(padded);
+    expect_identical(plain, padded, map, "after excluding " + plume::to_string(map));
+  }
+}
+
+TEST(Posterior, RefusesAMarginThatIsNegativeOrNotAWholeNumberOfVectors) {
+  EXPECT_THROW(Posterior(small_exact(), SiteBox{{0, 0}, {3, 3}}, -8), std::invalid_argument);
+  EXPECT_THROW(Posterior(small_exact(), SiteBox{{0, 0}, {3, 3}}, 5), std::invalid_argument);
+  EXPECT_NO_THROW(Posterior(small_exact(), SiteBox{{0, 0}, {3, 3}}, Posterior::kMarginMultiple));
 }
 
 TEST(Posterior, RowIndexFollowsStorageOrder) {

@@ -69,3 +69,22 @@ def test_the_predictive_law_sums_to_one_and_updates_follow_bayes_rule():
 
 def test_a_contact_only_policy_has_no_posterior():
     assert olfsearch.Episode("cone", start=(0, 12)).posterior is None
+
+
+def test_an_isotropic_posteriors_view_skips_the_zero_margins_of_its_rows():
+    # The isotropic posterior stores each row with zero cells on either side (for the folded
+    # look); the view shows the box's sites only, each the weight mass() reports.
+    scenario = olfsearch.scenario("isotropic", dims=2, lam=1.0, intensity=2.0)
+    episode = olfsearch.Episode("infotaxis", scenario, seed=3)
+    for _ in range(5):
+        if episode.step():
+            break
+    posterior = episode.posterior
+    weights = posterior.weights
+    lo, hi = posterior.box
+    assert weights.shape == (1, hi[1] - lo[1] + 1, hi[0] - lo[0] + 1)
+    assert weights.strides[1] > weights.shape[2] * weights.itemsize  # rows lie apart: margins
+    for y in range(lo[1], hi[1] + 1):
+        for x in range(lo[0], hi[0] + 1):
+            assert weights[0, y - lo[1], x - lo[0]] * posterior.scale == posterior.mass((x, y, 0))
+    assert abs(posterior.probabilities().sum() - 1.0) < 1e-12
