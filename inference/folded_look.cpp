@@ -141,7 +141,8 @@ std::ptrdiff_t FoldedBelief::copy_window(const BeliefView& b, int wx0, int wx1, 
     if (skipped_rows != nullptr && skipped_rows[r] != 0) continue;
     const Posterior::Segment seg = (*b.segments)[r];
     double* cell_x0 = cells_.data() + static_cast<std::ptrdiff_t>(y - wy0) * stride + columns;
-    copy_row(b.weights + static_cast<std::ptrdiff_t>(r) * b.stride, wx0, std::max(seg.lo, wx0), std::min(seg.hi, wx1), wx1, cell_x0);
+    const double* row = b.weights + static_cast<std::ptrdiff_t>(r) * b.stride;
+    copy_row(row, wx0, std::max(seg.lo, wx0), std::min(seg.hi, wx1), wx1, cell_x0);
   }
   return stride;
 }

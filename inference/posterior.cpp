@@ -248,8 +248,7 @@ void Posterior::refresh_total() {
     for (std::size_t r = 0; r < segments_.size(); ++r) {
       const Segment seg = segments_[r];
       if (seg.hi < seg.lo) continue;
-      Run(weights_.data() + row_offset(r) + seg.lo,
-          seg.hi - seg.lo + 1) *= f;
+      Run(weights_.data() + row_offset(r) + seg.lo, seg.hi - seg.lo + 1) *= f;
       refresh_row(r);
     }
   };

@@ -61,7 +61,8 @@ Belief OffsetPomdp::belief_from(const inference::Posterior& posterior, plume::Si
     const int y = box.lo.y + static_cast<int>(r % static_cast<std::size_t>(rows));
     const int z = box.lo.z + static_cast<int>(r / static_cast<std::size_t>(rows));
     for (int i = seg.lo; i <= seg.hi; ++i) {
-      const double w = posterior.weights()[r * static_cast<std::size_t>(posterior.row_stride()) + static_cast<std::size_t>(i)];
+      const auto cell = r * static_cast<std::size_t>(posterior.row_stride()) + static_cast<std::size_t>(i);
+      const double w = posterior.weights()[cell];
       if (w <= 0.0) continue;
       const plume::Offset e = plume::Site{box.lo.x + i, y, z} - searcher;
       if (e == plume::Offset{}) continue;
