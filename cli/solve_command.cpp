@@ -46,6 +46,7 @@ struct SolveCommandOptions {
   std::string target_gap = "0.0001";
   std::string first_vectors = "blind";
   bool sweep_bound = false;
+  bool sweep_at_source = false;
   std::string sweep_margin = "-1";
 };
 
@@ -85,16 +86,23 @@ void report_sweep_bound(const eval::Scenario& scenario, solve::SweepRelaxationOp
   wide.crosswind_margin = 2 * config.resolved_prior_depth() + 2;
   const solve::OffsetPomdp unclamped = solve::make_offset_pomdp(scenario, wide);
   const solve::PolicyGraph graph = solve::sweep_policy_graph(unclamped, scenario, "cone");
-  const double cone = graph.start_value(unclamped);
-  std::cout << "lower bound that charges the sweeps (the unclamped lattice, stranding forbidden): " << std::setprecision(6)
-            << bound.value << " at the starts (" << bound.blocks << " blocks, " << bound.states << " states, margin "
-            << bound.margin << ", " << std::setprecision(3) << seconds << " s); the cone's cost in the same model "
-            << std::setprecision(6) << cone << ", x" << std::setprecision(4) << cone / bound.value << " the bound\n";
+  std::ostringstream cost_line;
+  cost_line << bound.blocks << " blocks, " << bound.states << " states, margin " << bound.margin << ", "
+            << std::setprecision(3) << seconds << " s";
+  const std::string cost = cost_line.str();
+  if (!options.at_source_only) {
+    const double cone = graph.start_value(unclamped);
+    std::cout << "lower bound that charges the sweeps (the unclamped lattice, stranding forbidden): "
+              << std::setprecision(6) << bound.value << " at the starts (" << cost
+              << "); the cone's cost in the same model " << cone << ", x" << std::setprecision(4)
+              << cone / bound.value << " the bound\n";
+  }
   // The fixed-source protocol: the world's source, whatever the searcher's prior beyond its row.
   const double cone_at_source = graph.value_at_source(unclamped, config.start);
   std::cout << "with the source fixed at the origin, from " << plume::to_string(config.start)
             << ": lower bound " << std::setprecision(6) << bound.at_source << ", the cone's cost " << cone_at_source
-            << ", x" << std::setprecision(4) << cone_at_source / bound.at_source << " the bound\n";
+            << ", x" << std::setprecision(4) << cone_at_source / bound.at_source << " the bound"
+            << (options.at_source_only ? " (" + cost + ")" : std::string()) << "\n";
 }
 
 void run_solve(const SolveCommandOptions& o) {
@@ -122,6 +130,8 @@ void run_solve(const SolveCommandOptions& o) {
   solve::SweepRelaxationOptions sweep_options;
   sweep_options.margin = static_cast<int>(parse_integer(o.sweep_margin, "--sweep-margin", -1, 10000));
   if (!o.sweep_bound && sweep_options.margin != -1) throw UsageError("--sweep-margin needs --sweep-bound");
+  if (!o.sweep_bound && o.sweep_at_source) throw UsageError("--sweep-at-source needs --sweep-bound");
+  sweep_options.at_source_only = o.sweep_at_source;
   if (o.sweep_bound && scenario.world->name() != "lattice") {
     throw UsageError("--sweep-bound needs the lattice world (it charges the sweeps of its rows)");
   }
@@ -215,6 +225,9 @@ void add_solve_command(CLI::App& app) {
                       "(past it a state counts only its distance to the source, which keeps the bound); -1: the prior's "
                       "depth + 2")
       ->capture_default_str();
+  command->add_flag("--sweep-at-source", o->sweep_at_source,
+                    "With --sweep-bound: only the bound with the source where the world puts it (the states reachable "
+                    "from there alone, so farther starts fit)");
   command->callback([o] { run_solve(*o); });
 }
 

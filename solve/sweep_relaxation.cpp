@@ -348,8 +348,14 @@ SweepRelaxationBound sweep_relaxation_bound(const eval::Scenario& scenario, cons
   const int x_hi = U_max + margin + 2;
   check_likelihood(lk, depth, x_hi - x_lo);
 
+  // The sources whose W is asked for: the start beliefs' states, or the scenario's source
+  // once per first contact.
   SweepRelaxationProgress progress;
-  for (const auto& row : starts) progress.sources += row.size();
+  if (options.at_source_only) {
+    progress.sources = at_source.size();
+  } else {
+    for (const auto& row : starts) progress.sources += row.size();
+  }
   const auto started = std::chrono::steady_clock::now();
   auto last_report = started;
   const RelaxedSearch* running = nullptr;
@@ -366,7 +372,14 @@ SweepRelaxationBound sweep_relaxation_bound(const eval::Scenario& scenario, cons
   running = &search;
   SweepRelaxationBound out;
   out.margin = margin;
-  for (const Start& s : at_source) out.at_source += s.p * search.value(s.y, s.U, s.V, s.x);
+  for (const Start& s : at_source) {
+    out.at_source += s.p * search.value(s.y, s.U, s.V, s.x);
+    if (options.at_source_only) ++progress.sources_done;
+  }
+  if (options.at_source_only) {
+    out.value = std::numeric_limits<double>::quiet_NaN();
+    starts.clear();
+  }
   for (std::size_t i = 0; i < starts.size(); ++i) {
     double v = 0.0;
     for (const Start& s : starts[i]) {

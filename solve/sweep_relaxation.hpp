@@ -71,10 +71,15 @@ struct SweepRelaxationOptions {
   double tolerance = 1e-12;
   // Called about once a second while the bound is computed, if set.
   std::function<void(const SweepRelaxationProgress&)> progress;
+  // Only the bound at the scenario's own source (SweepRelaxationBound::at_source): the
+  // blocks reachable from its first contacts alone, about a quarter of the time and the
+  // memory of the whole bound at 15 and 20 rows, so farther starts fit. `value` is then
+  // NaN and `per_start` empty.
+  bool at_source_only = false;
 };
 
 struct SweepRelaxationBound {
-  double value = 0.0;              // sum over the start beliefs of weight x sum_e b(e) W(e)
+  double value = 0.0;              // sum over the start beliefs of weight x sum_e b(e) W(e); NaN: not asked
   std::vector<double> per_start;   // sum_e b(e) W(e) for each start belief, in the POMDP's order
   // W at the scenario's own source (the origin), averaged over the law of the first
   // contact there: a lower bound on the mean cost of every never-stranding searcher with

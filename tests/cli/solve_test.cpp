@@ -87,6 +87,15 @@ TEST(SolveCommand, SweepBoundPrintsTheBoundAndTheConesCostAndIsRefusedWhereItsRu
   expect_one_line_refusal(run("solve --start 0,3", dir), "solve needs --out FILE, --export-pomdp FILE or --sweep-bound");
   expect_one_line_refusal(run("solve --start 0,3 --sweep-margin 4 --out " + (dir / "l.bin").string(), dir),
                           "--sweep-margin needs --sweep-bound");
+
+  // Only the bound at the source: the same line, with what it cost, and no prior-averaged one.
+  const Result at_source = run("solve --start 0,3 --sweep-bound --sweep-at-source", dir);
+  ASSERT_EQ(at_source.status, 0) << at_source.err;
+  EXPECT_THAT(at_source.out, HasSubstr("with the source fixed at the origin, from (0,3): lower bound 3.67045, the "
+                                       "cone's cost 4.52376, x1.232 the bound ("));
+  EXPECT_THAT(at_source.out, Not(HasSubstr("at the starts")));
+  expect_one_line_refusal(run("solve --start 0,3 --sweep-at-source --out " + (dir / "l.bin").string(), dir),
+                          "--sweep-at-source needs --sweep-bound");
 }
 
 TEST(SolveCommand, ResumesFromItsCheckpointToTheSameSolution) {

@@ -257,6 +257,23 @@ TEST(SweepRelaxation, AtTheSourceLiesAboveItsDistanceAndBelowTheConesCostThere) 
   }
 }
 
+TEST(SweepRelaxation, AtTheSourceAloneGivesTheSameBoundFromFewerBlocks) {
+  // The blocks reachable from the source's first contacts are solved the same way whether
+  // or not the other sources' are solved too, so the bound is the same to the bit.
+  for (const auto& [x0, y0] : {std::pair{0, 4}, std::pair{2, 5}}) {
+    const eval::Scenario scenario = lattice(x0, y0);
+    const SweepRelaxationBound whole = sweep_relaxation_bound(scenario);
+    SweepRelaxationOptions options;
+    options.at_source_only = true;
+    const SweepRelaxationBound alone = sweep_relaxation_bound(scenario, options);
+    EXPECT_EQ(alone.at_source, whole.at_source) << "(" << x0 << ", " << y0 << ")";
+    EXPECT_TRUE(std::isnan(alone.value));
+    EXPECT_TRUE(alone.per_start.empty());
+    EXPECT_LT(alone.blocks, whole.blocks);
+    EXPECT_LT(alone.states, whole.states);
+  }
+}
+
 TEST(SweepRelaxation, AtTheSourceDoesNotDependOnThePriorsDepthBeyondTheSourcesRow) {
   // W reads the rows from the searcher's down to the source's, which every prior at least
   // as deep holds alike; with the same crosswind cut the blocks it reaches are the same
@@ -319,6 +336,14 @@ TEST(SweepRelaxation, ReportsItsProgressAndEndsWithTheWholeCount) {
   EXPECT_EQ(seen.back().sources, sources);
   // Without a callback the same bound, to the bit.
   EXPECT_EQ(sweep_relaxation_bound(lattice(0, 4)).value, bound.value);
+  // At the source alone, the sources are the first contacts.
+  seen.clear();
+  options.at_source_only = true;
+  const SweepRelaxationBound alone = sweep_relaxation_bound(lattice(0, 4), options);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(seen.back().blocks, alone.blocks);
+  EXPECT_EQ(seen.back().sources, pomdp.starts().size());
+  EXPECT_EQ(seen.back().sources_done, seen.back().sources);
 }
 
 TEST(SweepRelaxation, RefusesWhatItCannotBound) {
