@@ -378,7 +378,7 @@ SweepRelaxationBound sweep_relaxation_bound(const eval::Scenario& scenario, cons
   }
   if (options.at_source_only) {
     out.value = std::numeric_limits<double>::quiet_NaN();
-    starts.clear();
+    starts.clear();  // no start belief's bound asked for
   }
   for (std::size_t i = 0; i < starts.size(); ++i) {
     double v = 0.0;

@@ -4,7 +4,7 @@
 # exact law, the prior's depth set to y0 (the bound at the source does not depend on it).
 # Usage: run.sh [START...] (from the project's root; OLFSEARCH names the binary).
 B=${OLFSEARCH:-build/cli/olfsearch}
-[ $# -gt 0 ] || set -- 0,30 0,35 0,40
+[ $# -gt 0 ] || set -- 0,30 0,35 0,40 10,35
 for s in "$@"; do
   y=${s#*,}
   echo "== exact $s depth $y"
