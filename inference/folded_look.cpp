@@ -53,8 +53,8 @@ void copy_row(const double* w, int x0, int lo, int hi, int x1, double* out) {
   for (; x <= x1; ++x) out[x - x0] = 0.0;
 }
 
-constexpr std::ptrdiff_t round_up_to_lanes(std::ptrdiff_t n) {
-  return (n + kernels::kLanes - 1) / kernels::kLanes * kernels::kLanes;
+constexpr std::ptrdiff_t round_up(std::ptrdiff_t n, std::ptrdiff_t multiple) {
+  return (n + multiple - 1) / multiple * multiple;
 }
 
 }  // namespace
@@ -63,8 +63,7 @@ int folded_row_margin(const Likelihood& likelihood, const SiteBox& box) {
   if (box.layers() != 1) return 0;
   const OffsetBox& reach = likelihood.box();
   const int columns = std::min(box.width(), std::max(-reach.lo.x, reach.hi.x)) + 1;
-  constexpr int m = Posterior::kMarginMultiple;
-  return (columns + m - 1) / m * m;
+  return static_cast<int>(round_up(columns, Posterior::kMarginMultiple));
 }
 
 std::shared_ptr<const FoldedLaw> FoldedLaw::of(std::shared_ptr<const Likelihood> likelihood) {
@@ -76,7 +75,7 @@ FoldedLaw::FoldedLaw(std::shared_ptr<const Likelihood> likelihood) : likelihood_
   const Likelihood& lik = *likelihood_;
   const OffsetBox& box = lik.box();
   rows_ = box.hi.y + 1;
-  stride_ = round_up_to_lanes(box.hi.x + 1);
+  stride_ = round_up(box.hi.x + 1, kernels::kLanes);
   const auto size = static_cast<std::size_t>(rows_) * static_cast<std::size_t>(stride_);
   const auto fill = [&](std::vector<double>& q, const double* table, double outside) {
     q.assign(size, outside);
@@ -167,7 +166,7 @@ void FoldedBelief::add_sums(const FoldedLaw& law, const BeliefView& b, std::span
   // a destination if nearer; columns rounded up to whole vectors.
   const int far_x = std::max({0, x_max, box.width() - 1 - x_min});
   const int far_y = std::max({0, y_max, box.rows() - 1 - y_min});
-  const std::ptrdiff_t columns = round_up_to_lanes(std::min(far_x, reach.x) + 1);
+  const std::ptrdiff_t columns = round_up(std::min(far_x, reach.x) + 1, kernels::kLanes);
   const int rows = std::min(far_y, reach.y) + 1;
   // The window: every cell some destination reads.
   const int wx0 = std::max(0, x_min - static_cast<int>(columns - 1));
@@ -178,8 +177,8 @@ void FoldedBelief::add_sums(const FoldedLaw& law, const BeliefView& b, std::span
 
   // The rows the kernel reads, from the lowest destination's farthest row down to the
   // highest's farthest up: a window row that is not skipped, read in place where every read
-  // of the window's columns lies in the box and in the row's live cells (the same cells
-  // either way, so the same sums), otherwise from a padded copy; any other row, zeros.
+  // lies in the belief's storage (reads_in_place; the same cells either way, so the same
+  // sums), otherwise from a padded copy; any other row, zeros.
   const int y_first = y_min - (rows - 1);
   const int y_last = y_max + (rows - 1);
   const std::ptrdiff_t box_width = box.width();
